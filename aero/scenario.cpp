@@ -48,3 +48,14 @@ double w20_of_intensity_m_s(TurbulenceIntensity level) {
 }
 
 }  // namespace aero
+
+namespace aero {
+
+const std::vector<std::string>& measured_signal_names() {
+  static const std::vector<std::string> names = {"u",     "v",    "w",     "p",        "q",        "r",
+                                                 "theta", "phi",  "psi",   "north",    "east",     "down",
+                                                 "altitude", "airspeed", "alpha", "beta"};
+  return names;
+}
+
+}  // namespace aero

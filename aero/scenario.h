@@ -12,6 +12,7 @@
 
 #include "aero/aero_model_factory.h"
 #include "aero/aircraft.h"
+#include "aero/controller_spec.h"
 #include "aero/controls.h"
 #include "aero/input_signal.h"
 #include "aero/six_dof.h"
@@ -69,6 +70,7 @@ struct ScenarioAircraft {
   AircraftInitial initial;
   InputSchedule inputs;
   ActuatorSettings actuators;
+  std::vector<ControllerSpec> controllers;  ///< in the order applied (controller_spec.h)
 };
 
 /// A plain rigid body, no aerodynamics: gravity only (the simplest check of an

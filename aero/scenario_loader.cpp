@@ -429,8 +429,8 @@ struct BodyStart {
 ScenarioAircraft read_aircraft_entry(const Reader& r, const YAML::Node& node, const std::string& path,
                                      const std::filesystem::path& base_dir, NameTable& names,
                                      std::vector<BodyStart>& starts) {
-  const Section s(r, node, path, node.Mark(), {"name", "file", "model", "initial", "inputs", "actuators"},
-                  "aircraft fields (name, file, model, initial, inputs, actuators)");
+  const Section s(r, node, path, node.Mark(), {"name", "file", "model", "initial", "inputs", "actuators", "controllers"},
+                  "aircraft fields (name, file, model, initial, inputs, actuators, controllers)");
   ScenarioAircraft out;
   out.name = read_name(s, names);
   out.file = s.string("file", true, "add 'file: aircraft/<name>.yaml' (relative to this scenario's directory)");
@@ -497,6 +497,7 @@ ScenarioAircraft read_aircraft_entry(const Reader& r, const YAML::Node& node, co
     for (std::size_t i = 0; i < in->size(); ++i) out.inputs.signals.push_back(read_input(r, in->at(i), in->field(i)));
   }
   out.actuators = read_actuators(s);
+  out.controllers = read_controllers(s);
   return out;
 }
 

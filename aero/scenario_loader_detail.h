@@ -2,6 +2,7 @@
 // Internal to the scenario loader (scenario_loader.cpp, scenario_run_loader.cpp):
 // shared field checks and the section readers. Not part of the public API.
 #include <string>
+#include <vector>
 
 #include "aero/scenario.h"
 #include "aero/yaml_fields.h"
@@ -14,6 +15,8 @@ bool valid_id(const std::string& s);
 const yaml_fields::Section::Entry* present(const yaml_fields::Section& s, const yaml_fields::Alts& alts);
 /// The one present alternative (nullptr when none); fails when two spellings of a quantity are given.
 const yaml_fields::Section::Entry* one_of(const yaml_fields::Section& s, const yaml_fields::Alts& alts);
+/// The scalar under `key` of a mapping node, when there is one (a peek before validation).
+std::string peek(const YAML::Node& node, const char* key);
 void require_at_least(const yaml_fields::Reader& r, const yaml_fields::Quantity& q, double min, const std::string& fix);
 void require_abs_below(const yaml_fields::Reader& r, const yaml_fields::Quantity& q, double limit_rad,
                        const std::string& text);
@@ -22,5 +25,7 @@ void require_isa(const yaml_fields::Reader& r, const yaml_fields::Quantity& q);
 WindSettings read_wind(const yaml_fields::Section& root);
 SimulationSettings read_simulation(const yaml_fields::Section& root);
 OutputSettings read_output(const yaml_fields::Section& root);
+/// An aircraft entry's `controllers:` list (empty when absent).
+std::vector<ControllerSpec> read_controllers(const yaml_fields::Section& aircraft_entry);
 
 }  // namespace aero::scenario_detail

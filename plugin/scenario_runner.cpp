@@ -7,6 +7,7 @@
 #include "aero/rotation.h"
 #include "aero/trim.h"
 #include "aero/turbulence.h"
+#include "control/controller_factory.h"
 #include "control/linear_engine.h"
 #include "control/native_engine.h"
 #include "plugin/bullet_engine.h"
@@ -98,9 +99,17 @@ PreparedRun prepare_run(const aero::Scenario& sc, const RunOverrides& ov) {
     p.wind_N_m_s = sc.wind.steady_N_m_s;
     const aero::Controls u0 = b.trim.controls;
     const aero::InputSchedule inputs = a.inputs;
+    control::ControllerContext cc;
+    cc.model = model.get();
+    cc.params = p;
+    cc.trim = b.trim;
+    cc.trimmed = a.initial.kind == aero::InitialKind::Trim;
+    cc.engine_dt_s = st.dt_s;
+    b.controllers = control::make_controllers(a.controllers, cc);
     b.chain = std::make_unique<control::AircraftChain>(
         model, p, make_actuators(a, u0),
-        [inputs, u0](double t, const aero::RigidBodyState&) { return inputs.command(t, u0); },
+        control::make_command_source([inputs, u0](double t) { return inputs.command(t, u0); }, b.controllers,
+                                     p.wind_N_m_s),
         make_gust(sc.wind.turbulence, sc.wind.turbulence.seed + index++));
     run.bodies.push_back(std::move(b));
   }

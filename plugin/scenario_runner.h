@@ -9,6 +9,7 @@
 
 #include "aero/scenario.h"
 #include "control/aircraft_chain.h"
+#include "control/controller.h"
 #include "control/flight_log.h"
 
 namespace plugin {
@@ -28,6 +29,8 @@ struct PreparedBody {
   aero::RigidBodyState initial;
   aero::OperatingPoint trim;  ///< the trim (aircraft) or the initial state (rigid bodies)
   bool is_aircraft = true;
+  /// The aircraft's controllers, in the order applied (its chain's command runs them).
+  std::vector<std::shared_ptr<control::SampledController>> controllers;
 };
 
 struct PreparedRun {

@@ -17,47 +17,12 @@
 #include "aero/atmosphere.h"
 #include "aero/rotation.h"
 #include "test_paths.h"
+#include "scenario_test_support.h"
 
 namespace aero {
 namespace {
 
-namespace fs = std::filesystem;
-
-constexpr double kDeg = M_PI / 180.0;
-constexpr double kKt = 1852.0 / 3600.0;
-constexpr double kFt = 0.3048;
-constexpr double kLbf = 4.4482216152605;
-
-std::string f4c_path() { return source_path("worlds/aircraft/f4c.yaml"); }
-
-/// A fresh temporary directory per test.
-fs::path temp_dir() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path d = fs::temp_directory_path() / "aerobullet_scenario_test" /
-                     (std::string(info->test_suite_name()) + "_" + info->name());
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-std::string write_file(const fs::path& p, const std::string& text) {
-  std::ofstream out(p, std::ios::binary);
-  out << text;
-  return p.string();
-}
-
-/// Replaces every "@AC" placeholder with the absolute path of the shipped F-4C.
-std::string with_aircraft(std::string text) {
-  const std::string ac = f4c_path();
-  for (std::size_t at = text.find("@AC"); at != std::string::npos; at = text.find("@AC", at + ac.size())) {
-    text.replace(at, 3, ac);
-  }
-  return text;
-}
-
-Scenario load_text(const std::string& text) {
-  return load_scenario_from_string(with_aircraft(text), "test.yaml", source_path("worlds"));
-}
+using namespace scenario_test;
 
 // ---- shipped scenarios ------------------------------------------------------------------------------
 
@@ -331,23 +296,6 @@ TEST(ScenarioLoader, RelativeAircraftPathsStartAtTheScenarioDirectory) {
 
 // ---- bad scenarios ----------------------------------------------------------------------------------------
 
-struct BadCase {
-  const char* label;
-  std::string yaml;    ///< "@AC" = the shipped F-4C; the line marked "#<-" is where the error must point
-  std::string field;   ///< expected LoadError::field()
-  std::string reason;  ///< a substring of LoadError::reason()
-  std::string fix = {};  ///< a substring of LoadError::fix() (optional)
-};
-
-int marked_line(const std::string& yaml) {
-  std::istringstream in(yaml);
-  std::string l;
-  for (int n = 1; std::getline(in, l); ++n) {
-    if (l.find("#<-") != std::string::npos) return n;
-  }
-  return 0;
-}
-
 const char* const kSim = "simulation: {duration_s: 10, dt_s: 0.01}\n";
 
 std::vector<BadCase> bad_cases() {
@@ -496,32 +444,9 @@ std::vector<BadCase> bad_cases() {
 }
 
 TEST(ScenarioLoaderErrors, BadScenariosNameFileLineFieldAndReason) {
-  const fs::path d = temp_dir();
   const auto cases = bad_cases();
   ASSERT_GE(cases.size(), 20u);
-  int i = 0;
-  for (const BadCase& c : cases) {
-    SCOPED_TRACE(c.label);
-    std::string yaml = with_aircraft(c.yaml);
-    const int line = marked_line(yaml);
-    const std::string path = write_file(d / ("bad_" + std::to_string(i++) + ".yaml"), yaml);
-    try {
-      load_scenario(path);
-      ADD_FAILURE() << "loaded without error:\n" << yaml;
-    } catch (const LoadError& e) {
-      EXPECT_EQ(e.file(), path);
-      EXPECT_EQ(e.line(), line) << e.what();
-      EXPECT_EQ(e.field(), c.field) << e.what();
-      EXPECT_NE(e.reason().find(c.reason), std::string::npos) << e.what();
-      if (!c.fix.empty()) {
-        EXPECT_NE(e.fix().find(c.fix), std::string::npos) << e.what();
-      }
-      // what() is FILE:LINE: field 'F': REASON; fix: ...
-      const std::string head = path + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": " +
-                               (c.field.empty() ? std::string() : "field '" + c.field + "': ");
-      EXPECT_EQ(std::string(e.what()).rfind(head, 0), 0u) << e.what();
-    }
-  }
+  expect_load_errors(cases);
 }
 
 TEST(ScenarioLoaderErrors, ABrokenAircraftFileIsReportedWithBothFiles) {

@@ -1,0 +1,120 @@
+// Tests of the `controllers:` list of scenario aircraft (aero/controller_spec.h,
+// read by aero/scenario_controller_loader.cpp): each type loads into the loop or
+// design it names with units converted, and bad entries name file, line, field
+// and reason.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "scenario_test_support.h"
+
+namespace aero {
+namespace {
+
+using namespace scenario_test;
+
+const std::string kHead = "aircraft:\n  - name: f4c\n    file: @AC\n    controllers:\n";  // lines 1-4
+const std::string kTail = "simulation: {duration_s: 10, dt_s: 0.01}\n";
+
+TEST(ScenarioControllers, PresetsAndLoopsLoadWithUnits) {
+  const Scenario s = load_text(kHead +
+                               "      - {type: pitch_attitude, gain: -0.1, offset_deg: 2}\n"
+                               "      - {type: yaw_damper, gain: 1.5}\n"
+                               "      - {type: roll_damper, gain: 0.2, sample_rate_hz: 50}\n"
+                               "      - type: sas\n"
+                               "        loops:\n"
+                               "          - {measured: psi, input: delta_a, gain: 0.5, offset_deg: -20}\n"
+                               "          - {measured: airspeed, input: thrust, gain: -2000, offset: 3}\n" +
+                               kTail);
+  const auto& c = s.aircraft.at(0).controllers;
+  ASSERT_EQ(c.size(), 4u);
+  EXPECT_EQ(c[0].type, "pitch_attitude");
+  ASSERT_EQ(c[0].loops.size(), 1u);
+  EXPECT_EQ(c[0].loops[0].measured, "theta");
+  EXPECT_EQ(c[0].loops[0].input, InputChannel::DeltaE);
+  EXPECT_DOUBLE_EQ(c[0].loops[0].gain, -0.1);
+  EXPECT_DOUBLE_EQ(c[0].loops[0].offset, 2.0 * kDeg);
+  EXPECT_EQ(c[1].loops[0].measured, "r");
+  EXPECT_EQ(c[1].loops[0].input, InputChannel::DeltaR);
+  EXPECT_DOUBLE_EQ(c[1].loops[0].washout_s, 1.0);  // the documented default washout
+  EXPECT_DOUBLE_EQ(c[2].sample_rate_hz, 50.0);
+  EXPECT_DOUBLE_EQ(c[3].loops[0].offset, -20.0 * kDeg);
+  EXPECT_EQ(c[3].loops[1].input, InputChannel::Thrust);
+  EXPECT_DOUBLE_EQ(c[3].loops[1].offset, 3.0);
+  EXPECT_NE(c[0].where.find("test.yaml:5"), std::string::npos) << c[0].where;
+}
+
+TEST(ScenarioControllers, LqrBySubsystemOrStates) {
+  const Scenario s = load_text(kHead +
+                               "      - type: lqr\n"
+                               "        subsystem: lateral\n"
+                               "        Q_diag: {phi: 1, psi: 4}\n"
+                               "        R_diag: {delta_a: 10, delta_r: 10}\n"
+                               "        setpoint: {psi_deg: 10}\n"
+                               "      - type: lqr\n"
+                               "        states: [u, w, q, theta]\n"
+                               "        inputs: [delta_e, thrust]\n"
+                               "        Q_diag: {theta: 10}\n"
+                               "        R_diag: {delta_e: 1, thrust: 1e-8}\n"
+                               "        discrete: false\n" +
+                               kTail);
+  const auto& c = s.aircraft.at(0).controllers;
+  ASSERT_EQ(c.size(), 2u);
+  EXPECT_EQ(c[0].kind, ControllerKind::Lqr);
+  EXPECT_EQ(c[0].states, (std::vector<std::string>{"v", "p", "r", "phi", "psi"}));
+  EXPECT_EQ(c[0].inputs, (std::vector<std::string>{"delta_a", "delta_r"}));
+  ASSERT_EQ(c[0].setpoint.size(), 1u);
+  EXPECT_DOUBLE_EQ(c[0].setpoint[0].second, 10.0 * kDeg);
+  EXPECT_TRUE(c[0].discrete);
+  EXPECT_FALSE(c[1].discrete);
+  EXPECT_EQ(c[1].R_diag.size(), 2u);
+}
+
+TEST(ScenarioControllers, BadControllersNameFileLineFieldAndReason) {
+  const std::string f = "aircraft[0].controllers[0]";
+  std::vector<BadCase> c;
+  c.push_back({"unknown type", kHead + "      - {type: pitch_atitude, gain: 1}  #<-\n" + kTail, f + ".type",
+               "pitch_atitude", "pitch_attitude"});
+  c.push_back({"missing gain", kHead + "      - {type: roll_damper}  #<-\n" + kTail, f + ".gain", "missing"});
+  c.push_back({"negative washout", kHead + "      - {type: yaw_damper, gain: 1, washout_s: -1}  #<-\n" + kTail,
+               f + ".washout_s", "must be >= 0"});
+  c.push_back({"rate loop with offset", kHead + "      - {type: pitch_damper, gain: 1, offset_deg: 2}  #<-\n" + kTail,
+               f, "takes no offset"});
+  c.push_back({"zero sample rate", kHead + "      - {type: roll_damper, gain: 1, sample_rate_hz: 0}  #<-\n" + kTail,
+               f + ".sample_rate_hz", "must be > 0"});
+  c.push_back({"unknown signal", kHead + "      - type: sas\n        loops:\n          - {measured: thetta, input: delta_e, gain: 1}  #<-\n" + kTail,
+               f + ".loops[0].measured", "thetta", "theta"});
+  c.push_back({"empty loops", kHead + "      - type: sas\n        loops: []  #<-\n" + kTail, f + ".loops", "empty"});
+  c.push_back({"key of another type", kHead + "      - {type: lqr, gain: 1, subsystem: lateral}  #<-\n" + kTail,
+               f + ".gain", "unknown field"});
+  c.push_back({"lqr both forms",
+               kHead + "      - type: lqr  #<-\n        subsystem: lateral\n        states: [v]\n"
+                       "        Q_diag: {v: 1}\n        R_diag: {delta_a: 1}\n" + kTail,
+               f, "both 'subsystem' and 'states'"});
+  c.push_back({"lqr missing R",
+               kHead + "      - type: lqr\n        subsystem: lateral\n        Q_diag: {phi: 1}\n"
+                       "        R_diag: {delta_a: 1}  #<-\n" + kTail,
+               f + ".R_diag", "no weight for input 'delta_r'"});
+  c.push_back({"lqr R zero",
+               kHead + "      - type: lqr\n        subsystem: lateral\n        Q_diag: {phi: 1}\n"
+                       "        R_diag: {delta_a: 1, delta_r: 0}  #<-\n" + kTail,
+               f + ".R_diag.delta_r", "must be > 0"});
+  c.push_back({"lqr Q negative",
+               kHead + "      - type: lqr\n        subsystem: lateral\n        Q_diag: {phi: -1}  #<-\n"
+                       "        R_diag: {delta_a: 1, delta_r: 1}\n" + kTail,
+               f + ".Q_diag.phi", "must be >= 0"});
+  c.push_back({"lqr Q on a state not fed back",
+               kHead + "      - type: lqr\n        subsystem: lateral\n        Q_diag: {theta: 1}  #<-\n"
+                       "        R_diag: {delta_a: 1, delta_r: 1}\n" + kTail,
+               f + ".Q_diag.theta", "unknown field"});
+  c.push_back({"lqr state twice",
+               kHead + "      - type: lqr\n        states: [u, u]  #<-\n        inputs: [delta_e]\n"
+                       "        Q_diag: {u: 1}\n        R_diag: {delta_e: 1}\n" + kTail,
+               f + ".states[1]", "listed twice"});
+  c.push_back({"controllers not a list", kHead + "      type: lqr  #<-\n" + kTail, "aircraft[0].controllers",
+               "must be a list"});
+  expect_load_errors(c);
+}
+
+}  // namespace
+}  // namespace aero
