@@ -1,5 +1,7 @@
 #include "aero/scenario.h"
 
+#include "aero/linearize.h"
+
 namespace aero {
 
 const char* to_string(EngineKind kind) {
@@ -50,6 +52,15 @@ double w20_of_intensity_m_s(TurbulenceIntensity level) {
 }  // namespace aero
 
 namespace aero {
+
+RigidBodyState perturbed(const RigidBodyState& trimmed, const AircraftInitial::Perturbation& p) {
+  Eigen::Matrix<double, 12, 1> x = euler_state_of(trimmed);
+  x(6) += p.theta_rad;
+  x(7) += p.phi_rad;
+  x(8) += p.psi_rad;
+  x.segment<3>(3) += p.w_B_rad_s;
+  return state_from_euler(x);
+}
 
 const std::vector<std::string>& measured_signal_names() {
   static const std::vector<std::string> names = {"u",     "v",    "w",     "p",        "q",        "r",

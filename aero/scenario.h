@@ -39,7 +39,19 @@ struct AircraftInitial {
   /// State: the controls at t = 0, which the inputs are added to. Default: zero
   /// deflections and the aircraft's reference thrust (ThrustModel::reference_N).
   Controls controls;
+  /// Trim only: an upset added to the trimmed state at t = 0 (the trim stays the
+  /// operating point controllers hold). Euler-angle offsets rotate the body with
+  /// its velocity (v_B, hence alpha and beta, unchanged); rates add to w_B.
+  struct Perturbation {
+    double phi_rad = 0.0, theta_rad = 0.0, psi_rad = 0.0;
+    Eigen::Vector3d w_B_rad_s = Eigen::Vector3d::Zero();
+    bool any() const { return phi_rad != 0.0 || theta_rad != 0.0 || psi_rad != 0.0 || !w_B_rad_s.isZero(0.0); }
+  } perturbation;
 };
+
+/// The trimmed state with the perturbation applied (aero/linearize.h Euler
+/// state: angles added, then the quaternion rebuilt).
+RigidBodyState perturbed(const RigidBodyState& trimmed, const AircraftInitial::Perturbation& p);
 
 /// First-order actuator lags (time constants, 0 = none) and whether the
 /// aircraft file's rate limits apply. Deflection limits always apply.

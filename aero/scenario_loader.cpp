@@ -465,7 +465,8 @@ ScenarioAircraft read_aircraft_entry(const Reader& r, const YAML::Node& node, co
   double start_alt = out.aircraft.reference.altitude_m;
   YAML::Mark start_mark = s.mark();
   std::string start_field = s.path();
-  if (const auto init = s.sub("initial", {"trim", "state"}, "the initial condition (trim or state)", false)) {
+  if (const auto init = s.sub("initial", {"trim", "state", "perturbation"},
+                              "the initial condition (trim or state; a perturbation of a trim)", false)) {
     start_mark = init->mark();
     const auto* t = init->find("trim");
     const auto* st = init->find("state");
@@ -481,7 +482,12 @@ ScenarioAircraft read_aircraft_entry(const Reader& r, const YAML::Node& node, co
     if (t) {
       start_alt = read_trim(*init, out.aircraft, out.initial);
       start_field = init->field("trim");
+      out.initial.perturbation = read_perturbation(*init);
     } else {
+      if (const auto* pe = init->find("perturbation")) {
+        r.fail(pe->key_node.Mark(), init->field("perturbation"), "applies to a trim, not to an explicit state",
+               "add the offsets to the state itself, or start from 'trim:'");
+      }
       const StateRead sr = read_state(*init, &out.aircraft);
       out.initial.kind = InitialKind::State;
       out.initial.state = sr.state;

@@ -25,6 +25,8 @@ void require_isa(const yaml_fields::Reader& r, const yaml_fields::Quantity& q);
 WindSettings read_wind(const yaml_fields::Section& root);
 SimulationSettings read_simulation(const yaml_fields::Section& root);
 OutputSettings read_output(const yaml_fields::Section& root);
+/// `initial.perturbation` (zero when absent).
+AircraftInitial::Perturbation read_perturbation(const yaml_fields::Section& initial);
 /// An aircraft entry's `controllers:` list (empty when absent).
 std::vector<ControllerSpec> read_controllers(const yaml_fields::Section& aircraft_entry);
 

@@ -1,5 +1,6 @@
 #include "control/linear_engine.h"
 
+#include <cmath>
 #include <stdexcept>
 
 #include "control/discretize.h"
@@ -29,7 +30,7 @@ Eigen::Matrix<double, 12, 3> gust_jacobian(const AircraftChain& chain, const aer
 }  // namespace
 
 FlightLog run_linear(const std::string& name, AircraftChain& chain, const aero::OperatingPoint& trim,
-                     const RunOptions& o) {
+                     const RunOptions& o, const std::optional<aero::RigidBodyState>& initial) {
   if (trim.state.w_B_rad_s.norm() > 1e-9) {
     throw std::invalid_argument("the linear engine needs a straight-flight trim (the trim has body rates " +
                                 std::to_string(trim.state.w_B_rad_s.norm()) + " rad/s)");
@@ -44,6 +45,10 @@ FlightLog run_linear(const std::string& name, AircraftChain& chain, const aero::
   const Eigen::Vector4d u_star = trim.controls.as_vector();
 
   Vec12 dx = Vec12::Zero();
+  if (initial) {
+    dx = aero::euler_state_of(*initial) - x_star;
+    for (int i = 6; i < 9; ++i) dx(i) = std::remainder(dx(i), 2.0 * M_PI);  // wrap to [-pi, pi]
+  }
   for (long k = 0; k <= o.steps; ++k) {
     const double t = static_cast<double>(k) * o.dt_s;
     try {

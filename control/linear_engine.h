@@ -10,6 +10,8 @@
 // central differences), and x*(t) = x* + f(x*, u*) t the trim trajectory
 // (only the positions move in straight flight). The logged state is x_k
 // mapped back to a quaternion attitude, so the CSV has the same columns.
+#include <optional>
+
 #include "aero/linearize.h"
 #include "control/aircraft_chain.h"
 #include "control/flight_log.h"
@@ -17,9 +19,11 @@
 
 namespace control {
 
+/// Starts at the trim (dx_0 = 0), or at `initial` when given: dx_0 =
+/// euler_state_of(initial) - x* (angle differences wrapped to (-pi, pi]).
 /// Throws std::invalid_argument for a turning trim (psi_dot != 0: the trim
 /// trajectory is not a fixed point of the Euler-state model).
 FlightLog run_linear(const std::string& name, AircraftChain& chain, const aero::OperatingPoint& trim,
-                     const RunOptions& options);
+                     const RunOptions& options, const std::optional<aero::RigidBodyState>& initial = std::nullopt);
 
 }  // namespace control

@@ -95,7 +95,8 @@ PreparedRun prepare_run(const aero::Scenario& sc, const RunOverrides& ov) {
       b.trim.state = a.initial.state;
       b.trim.controls = a.initial.controls;
     }
-    b.initial = b.trim.state;
+    b.initial = a.initial.kind == aero::InitialKind::Trim ? aero::perturbed(b.trim.state, a.initial.perturbation)
+                                                          : b.trim.state;
     p.wind_N_m_s = sc.wind.steady_N_m_s;
     const aero::Controls u0 = b.trim.controls;
     const aero::InputSchedule inputs = a.inputs;
@@ -180,7 +181,7 @@ std::vector<control::FlightLog> run_prepared(PreparedRun& run) {
           throw std::invalid_argument("rigid body '" + b.name + "': the linear engine linearizes aircraft at a trim; "
                                       "run rigid bodies on the bullet or native engine");
         }
-        logs.push_back(control::run_linear(b.name, *b.chain, b.trim, o));
+        logs.push_back(control::run_linear(b.name, *b.chain, b.trim, o, b.initial));
       }
       return logs;
     }

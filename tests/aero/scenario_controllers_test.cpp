@@ -6,6 +6,8 @@
 
 #include <cmath>
 
+#include "aero/linearize.h"
+#include "aero/rotation.h"
 #include "scenario_test_support.h"
 
 namespace aero {
@@ -70,6 +72,27 @@ TEST(ScenarioControllers, LqrBySubsystemOrStates) {
   EXPECT_EQ(c[1].R_diag.size(), 2u);
 }
 
+// An upset on a trim: degrees converted; the perturbed state keeps v_B (alpha, beta) and
+// has exactly the offset Euler angles and rates (the inverse map of aero/linearize.h).
+TEST(ScenarioControllers, PerturbationOfATrimLoadsAndApplies) {
+  const Scenario s = load_text("aircraft:\n  - name: f4c\n    file: @AC\n    initial:\n"
+                               "      trim: {mode: level}\n"
+                               "      perturbation: {phi_deg: 30, theta_deg: -10, p_deg_s: 5}\n" + kTail);
+  const auto& p = s.aircraft.at(0).initial.perturbation;
+  EXPECT_DOUBLE_EQ(p.phi_rad, 30.0 * kDeg);
+  EXPECT_DOUBLE_EQ(p.theta_rad, -10.0 * kDeg);
+  EXPECT_DOUBLE_EQ(p.w_B_rad_s.x(), 5.0 * kDeg);
+  RigidBodyState trimmed;
+  trimmed.q_NB = quaternion_from_euler({0.0, 0.164, 0.0});
+  trimmed.v_B_m_s = {175.6, 0.0, 29.06};
+  const RigidBodyState x = perturbed(trimmed, p);
+  EXPECT_EQ(x.v_B_m_s, trimmed.v_B_m_s);
+  const Eigen::Matrix<double, 12, 1> e = euler_state_of(x);
+  EXPECT_NEAR(e(7), 30.0 * kDeg, 1e-12);
+  EXPECT_NEAR(e(6), 0.164 - 10.0 * kDeg, 1e-12);
+  EXPECT_NEAR(e(3), 5.0 * kDeg, 1e-15);
+}
+
 TEST(ScenarioControllers, BadControllersNameFileLineFieldAndReason) {
   const std::string f = "aircraft[0].controllers[0]";
   std::vector<BadCase> c;
@@ -113,6 +136,13 @@ TEST(ScenarioControllers, BadControllersNameFileLineFieldAndReason) {
                f + ".states[1]", "listed twice"});
   c.push_back({"controllers not a list", kHead + "      type: lqr  #<-\n" + kTail, "aircraft[0].controllers",
                "must be a list"});
+  const std::string init = "aircraft:\n  - name: f4c\n    file: @AC\n    initial:\n";  // lines 1-4
+  c.push_back({"perturbation of a state",
+               init + "      state: {altitude_m: 1000, speed_m_s: 100}\n      perturbation: {phi_deg: 3}  #<-\n" + kTail,
+               "aircraft[0].initial.perturbation", "applies to a trim"});
+  c.push_back({"pitch perturbation at the singularity",
+               init + "      trim: {mode: level}\n      perturbation: {theta_deg: 95}  #<-\n" + kTail,
+               "aircraft[0].initial.perturbation.theta_deg", "must lie between"});
   expect_load_errors(c);
 }
 
