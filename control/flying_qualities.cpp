@@ -2,9 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
+#include <iomanip>
 #include <numbers>
+#include <sstream>
 #include <stdexcept>
 
 namespace control {
@@ -12,9 +13,9 @@ namespace {
 
 // %.<p>g of x.
 std::string g_format(double x, int p) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*g", p, x);
-  return buf;
+  std::ostringstream s;
+  s << std::setprecision(p) << x;
+  return s.str();
 }
 
 // The shortest of 3..p significant digits that reads back as x, else p digits:
@@ -55,7 +56,7 @@ RequirementCheck make_check(const std::string& paragraph, const std::string& qua
   int p = 3;
   while (p < 17 && value != bound && number(value, p) == number(bound, p)) ++p;
   const char* op = kind == LimitKind::Minimum ? (c.met ? " >= " : " < ") : (c.met ? " <= " : " > ");
-  c.text = label + " " + number(value, p) + op + number(bound, p) + unit + " (Level " + std::to_string(level) +
+  c.text = label + " " + number(value, p) + unit + op + number(bound, p) + unit + " (Level " + std::to_string(level) +
            (kind == LimitKind::Minimum ? " minimum" : " maximum") + (where.empty() ? "" : ", " + where) + ", " +
            "MIL-F-8785C " + paragraph + ")";
   return c;

@@ -27,6 +27,9 @@
 //      Category B:       Level 1 0.30..2.00, Level 2 0.20..2.00, Level 3 >= 0.15.
 //    Table IV's footnote (the Level 3 minimum "may be reduced at altitudes
 //    above 20,000 ft if approved by the procuring activity") is not modelled.
+//    The maxima bite only for zeta_sp > 1, which modal_analysis() never
+//    labels (an overdamped short period is two real "unlabelled" roots); a
+//    hand-made equivalent-system Mode with zeta > 1 is assessed as given.
 //  * 3.3.1.1 lateral-directional (Dutch roll) oscillation, table VI, minimum
 //    zeta_d, zeta_d wn_d [rad/s], wn_d [rad/s]:
 //      Level 1, Cat A, flight phases CO and GA, class IV:  0.4  / -    / 1.0
