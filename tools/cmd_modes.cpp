@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <memory>
@@ -10,6 +11,9 @@
 #include "aero/modes.h"
 #include "aero/routh_hurwitz.h"
 #include "aero/transfer_function.h"
+#include "control/feedback.h"
+#include "control/flying_qualities.h"
+#include "control/state_space.h"
 #include "tools/commands.h"
 #include "tools/flight_condition.h"
 #include "tools/json_io.h"
@@ -25,13 +29,14 @@ struct SubsystemAnalysis {
   std::string name;
   aero::LinearModel model;
   std::vector<aero::Mode> modes;
+  std::vector<control::ModeQualities> qualities;  ///< per mode, same order
   aero::RouthHurwitzResult routh;
   aero::RankReport controllability;
   aero::TransferMatrix tf;
 };
 
 SubsystemAnalysis analyse(const std::string& name, const aero::LinearModel& m, double V_ref) {
-  SubsystemAnalysis a{name, m, aero::modal_analysis(m.A, m.states, V_ref), aero::routh_hurwitz(m.A),
+  SubsystemAnalysis a{name, m, aero::modal_analysis(m.A, m.states, V_ref), {}, aero::routh_hurwitz(m.A),
                       aero::controllability(m.A, m.B),
                       aero::transfer_matrix(m.A, m.B, Eigen::MatrixXd::Identity(m.A.rows(), m.A.rows()),
                                             Eigen::MatrixXd())};
@@ -61,8 +66,10 @@ nlohmann::json subsystem_json(const SubsystemAnalysis& a) {
           {"numerators", numerators}};
 }
 
-nlohmann::json mode_json(const aero::Mode& m, const std::string& subsystem) {
+nlohmann::json mode_json(const aero::Mode& m, const control::ModeQualities& fq, const std::string& subsystem) {
   return {{"name", m.name},
+          {"level", fq.level ? nlohmann::json(*fq.level) : nlohmann::json()},
+          {"deciding_requirement", fq.deciding_requirement},
           {"subsystem", subsystem},
           {"eigenvalue", {m.eigenvalue.real(), m.eigenvalue.imag()}},
           {"oscillatory", m.oscillatory},
@@ -77,9 +84,11 @@ nlohmann::json mode_json(const aero::Mode& m, const std::string& subsystem) {
 void print_table(std::ostream& out, const std::vector<SubsystemAnalysis>& subs) {
   out << std::left << std::setw(16) << "mode" << std::right << std::setw(24) << "eigenvalue [1/s]" << std::setw(11)
       << "wn [rad/s]" << std::setw(9) << "zeta" << std::setw(11) << "period [s]" << std::setw(13)
-      << "t1/2|t2 [s]" << "\n";
+      << "t1/2|t2 [s]" << std::setw(7) << "level" << "  deciding requirement (MIL-F-8785C)\n";
   for (const auto& s : subs) {
-    for (const auto& m : s.modes) {
+    for (size_t i = 0; i < s.modes.size(); ++i) {
+      const aero::Mode& m = s.modes[i];
+      const control::ModeQualities& fq = s.qualities[i];
       std::ostringstream ev;
       ev << std::setprecision(4) << m.eigenvalue.real();
       if (m.oscillatory) ev << " +- " << std::setprecision(4) << m.eigenvalue.imag() << "i";
@@ -90,7 +99,8 @@ void print_table(std::ostream& out, const std::vector<SubsystemAnalysis>& subs) 
       if (m.t_half_s) out << std::setprecision(2) << *m.t_half_s;
       else if (m.t_double_s) out << ("x2 " + std::to_string(*m.t_double_s).substr(0, 6));
       else out << "-";
-      out << std::defaultfloat << "\n";
+      out << std::setw(7) << (fq.level ? (*fq.level > 3 ? std::string(">3") : std::to_string(*fq.level)) : "-")
+          << "  " << (fq.level ? fq.deciding_requirement : "") << std::defaultfloat << "\n";
     }
   }
   for (const auto& s : subs) {
@@ -106,19 +116,77 @@ void print_table(std::ostream& out, const std::vector<SubsystemAnalysis>& subs) 
   }
 }
 
+/// One --feedback MEASURED:INPUT:K, e.g. theta:delta_e:-0.1 (u = xi - K z, feedback.h).
+control::SingleLoop parse_feedback(const std::string& text) {
+  const auto a = text.find(':'), b = text.find(':', a == std::string::npos ? a : a + 1);
+  if (a == std::string::npos || b == std::string::npos || text.find(':', b + 1) != std::string::npos) {
+    throw std::runtime_error("--feedback '" + text + "': expected MEASURED:INPUT:K, e.g. theta:delta_e:-0.1");
+  }
+  control::SingleLoop l{text.substr(0, a), text.substr(a + 1, b - a - 1), 0.0};
+  const std::string k = text.substr(b + 1);
+  std::size_t used = 0;
+  try {
+    l.gain = std::stod(k, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != k.size() || k.empty() || !std::isfinite(l.gain)) {
+    throw std::runtime_error("--feedback '" + text + "': the gain '" + k + "' is not a finite number");
+  }
+  return l;
+}
+
+bool has_state(const aero::LinearModel& m, const std::string& name) {
+  return std::find(m.states.begin(), m.states.end(), name) != m.states.end();
+}
+bool has_input(const aero::LinearModel& m, const std::string& name) {
+  return std::find(m.inputs.begin(), m.inputs.end(), name) != m.inputs.end();
+}
+
+/// Closes the loops that belong to this subsystem (both names in it).
+aero::LinearModel close_subsystem_loops(const aero::LinearModel& m, const std::vector<control::SingleLoop>& loops) {
+  std::vector<control::SingleLoop> mine;
+  for (const auto& l : loops) {
+    if (has_state(m, l.measured) && has_input(m, l.input)) mine.push_back(l);
+  }
+  if (mine.empty()) return m;
+  const control::StateSpace cl =
+      control::close_loops(control::make_state_space(m.A, m.B, m.states, m.inputs), mine);
+  aero::LinearModel out = m;
+  out.A = cl.A;
+  out.B = cl.B;
+  return out;
+}
+
 }  // namespace
 
 Command add_modes_command(CLI::App& app) {
-  auto* sub = app.add_subcommand("modes", "eigenvalues, labelled modes, Routh-Hurwitz and controllability");
+  auto* sub = app.add_subcommand("modes", "eigenvalues, labelled modes, flying-qualities levels (MIL-F-8785C), "
+                                          "Routh-Hurwitz and controllability, open or closed loop");
   auto o = std::make_shared<FlightConditionOptions>();
-  auto form = std::make_shared<std::string>("jacobian");
+  struct Extra {
+    std::string form = "jacobian";
+    std::vector<std::string> feedback;
+    std::string aircraft_class = "IV", phase = "A";
+  };
+  auto x = std::make_shared<Extra>();
   o->add_to(*sub);
-  sub->add_option("--form", *form, "jacobian (exact, at the trim) | classical (thesis 4.1, at the file's reference)")
+  sub->add_option("--form", x->form, "jacobian (exact, at the trim) | classical (thesis 4.1, at the file's reference)")
       ->check(CLI::IsMember({"jacobian", "classical"}));
-  return [o, form](std::ostream& out) {
+  sub->add_option("--feedback", x->feedback,
+                  "close a loop u = xi - K z: MEASURED:INPUT:K, e.g. theta:delta_e:-0.1 (repeatable; both names in "
+                  "the longitudinal [u w q theta | delta_e thrust] or lateral [v p r phi psi | delta_a delta_r] set)")
+      ->allow_extra_args(false);
+  sub->add_option("--class", x->aircraft_class, "MIL-F-8785C aircraft class for the levels (I, II, III, IV)")
+      ->check(CLI::IsMember({"I", "II", "III", "IV"}));
+  sub->add_option("--phase", x->phase, "MIL-F-8785C flight-phase category (A, B, C)")
+      ->check(CLI::IsMember({"A", "B", "C"}));
+  return [o, x](std::ostream& out) {
+    std::vector<control::SingleLoop> loops;
+    for (const auto& f : x->feedback) loops.push_back(parse_feedback(f));
     const TrimmedAircraft t = trim_from_options(*o, true);
     aero::LinearModel lon, lat;
-    if (*form == "classical") {
+    if (x->form == "classical") {
       const aero::ClassicalModel cl = aero::classical_model(t.aircraft, t.params.g_m_s2);
       lon = cl.longitudinal;
       lat = cl.lateral;
@@ -127,14 +195,39 @@ Command add_modes_command(CLI::App& app) {
       lon = aero::longitudinal(full);
       lat = aero::lateral(full);
     }
+    for (const auto& l : loops) {
+      const bool in_lon = has_state(lon, l.measured) && has_input(lon, l.input);
+      const bool in_lat = has_state(lat, l.measured) && has_input(lat, l.input);
+      if (!in_lon && !in_lat) {
+        throw std::runtime_error("--feedback " + l.measured + ":" + l.input +
+                                 ": the signal and the input must both be longitudinal (u w q theta; delta_e thrust) "
+                                 "or both lateral (v p r phi psi; delta_a delta_r)");
+      }
+    }
+    lon = close_subsystem_loops(lon, loops);
+    lat = close_subsystem_loops(lat, loops);
     const double V = t.request.V_m_s;
-    const std::vector<SubsystemAnalysis> subs = {analyse("longitudinal", lon, V), analyse("lateral", lat, V)};
+    std::vector<SubsystemAnalysis> subs = {analyse("longitudinal", lon, V), analyse("lateral", lat, V)};
+    const control::AircraftClass ac = control::parse_aircraft_class(x->aircraft_class);
+    const control::FlightPhase ph = control::parse_flight_phase(x->phase);
+    for (auto& s : subs) {
+      control::FlyingQualitiesOptions fo;
+      if (const aero::Mode* d = aero::find_mode(s.modes, "dutch_roll")) {
+        fo.dutch_roll_phi_over_beta = control::dutch_roll_phi_over_beta(*d, s.model.states, V);
+      }
+      s.qualities = control::assess_modes(s.modes, ac, ph, fo);
+    }
+    nlohmann::json fb = nlohmann::json::array();
+    for (const auto& l : loops) fb.push_back({{"measured", l.measured}, {"input", l.input}, {"gain", l.gain}});
     if (o->json) {
       nlohmann::json modes = nlohmann::json::array();
       for (const auto& s : subs) {
-        for (const auto& m : s.modes) modes.push_back(mode_json(m, s.name));
+        for (size_t i = 0; i < s.modes.size(); ++i) modes.push_back(mode_json(s.modes[i], s.qualities[i], s.name));
       }
-      out << nlohmann::json{{"form", *form},
+      out << nlohmann::json{{"form", x->form},
+                            {"feedback", fb},
+                            {"flying_qualities", {{"standard", "MIL-F-8785C"}, {"class", x->aircraft_class},
+                                                  {"phase", x->phase}}},
                             {"modes", modes},
                             {"routh_hurwitz",
                              {{"longitudinal", subsystem_json(subs[0])["routh_hurwitz"]},
@@ -148,8 +241,10 @@ Command add_modes_command(CLI::App& app) {
           << "\n";
       return;
     }
-    out << "modes of " << t.aircraft.name << " (" << *form << " form) at V = " << V << " m/s, altitude "
-        << t.request.altitude_m << " m\n\n";
+    out << (loops.empty() ? "modes of " : "closed-loop modes of ") << t.aircraft.name << " (" << x->form
+        << " form) at V = " << V << " m/s, altitude " << t.request.altitude_m << " m";
+    for (const auto& l : loops) out << "; " << l.input << " = xi - (" << l.gain << ") " << l.measured;
+    out << "\nflying qualities: MIL-F-8785C class " << x->aircraft_class << ", category " << x->phase << "\n\n";
     print_table(out, subs);
   };
 }
