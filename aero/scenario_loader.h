@@ -26,6 +26,8 @@
 //           heading_deg: 0             #     or heading_rad; default 0
 //           north_m: 0                 #     or north_ft; where the trimmed aircraft starts; default 0
 //           east_m: 0                  #     or east_ft (several aircraft: keep them apart)
+//         perturbation: {phi_deg: 20}  #   optional with trim: upset at t = 0 (phi/theta/psi _deg|_rad,
+//                                      #     p/q/r _deg_s|_rad_s); AircraftInitial::Perturbation
 //         state:                       #   ... or an explicit state (not both)
 //           north_m: 0                 #     or _ft; default 0 (likewise east_m)
 //           altitude_m: 10668          #     or _ft; required for an aircraft
@@ -49,6 +51,8 @@
 //         lag_s: 0.05                  #     first-order lag on every channel, or per channel:
 //                                      #     lag_s: {delta_e: 0.05, delta_a: 0.05, delta_r: 0.05, thrust: 0.5}; default 0
 //         use_rate_limits: true        #     the aircraft file's rate limits; default true
+//       controllers:                   #   optional list (aero/controller_spec.h; types and fields:
+//         - {type: pitch_attitude, gain: -0.1}   # worlds/README.md "Controllers")
 //   rigid_bodies:                      # optional list: plain rigid bodies, no aerodynamics
 //     - name: box                      #   required, unique
 //       mass_kg: 17642                 #   the aircraft files' mass keys (mass_slug, weight_lb, ...)

@@ -24,11 +24,13 @@ Command add_demo_command(CLI::App& app) {
     std::string scenario = AEROBULLET_SOURCE_DIR "/worlds/f4c_step_and_recovery.yaml";
     std::string out_dir = "demo-output";
     std::string dt_list = "1/60,1/120,1/240,1/1000";
+    std::string sas_scenario = AEROBULLET_SOURCE_DIR "/worlds/f4c_pitch_sas.yaml";
   };
   auto o = std::make_shared<Options>();
   sub->add_option("--scenario", o->scenario, "scenario file");
   sub->add_option("--out", o->out_dir, "output folder (created)");
   sub->add_option("--dt-list", o->dt_list, "cross-check step sizes");
+  sub->add_option("--sas-scenario", o->sas_scenario, "closed-loop scenario flown with and without its controllers");
   return [o](std::ostream& out) {
     const aero::Scenario sc = aero::load_scenario(o->scenario);
     std::filesystem::create_directories(o->out_dir);
@@ -61,6 +63,23 @@ Command add_demo_command(CLI::App& app) {
     write_file_atomically(json, crosscheck_json(r).dump(2) + "\n");
     plot_crosscheck(r, sc.name, (dir / "crosscheck.png").string());
     out << "\ncross-check -> " << json << ", " << (dir / "crosscheck.png").string() << "\n";
+
+    // The thesis's figure 18: the same pulse with and without the pitch-attitude SAS, in Bullet.
+    const aero::Scenario closed = aero::load_scenario(o->sas_scenario);
+    aero::Scenario open = closed;
+    for (auto& a : open.aircraft) a.controllers.clear();
+    std::vector<control::FlightLog> sas_logs;
+    for (const aero::Scenario* s : {static_cast<const aero::Scenario*>(&open), &closed}) {
+      control::FlightLog log = plugin::run_scenario(*s).front();
+      const std::string csv =
+          (dir / (closed.name + (s == &open ? "_open_loop" : "_closed_loop") + ".csv")).string();
+      write_file_atomically(csv, flight_csv(log));
+      sas_logs.push_back(std::move(log));
+    }
+    const std::string sas_png = (dir / "sas.png").string();
+    plot_flight({{"open loop", &sas_logs[0]}, {"pitch-attitude SAS", &sas_logs[1]}},
+                closed.name + ": with and without the SAS (thesis fig. 18)", sas_png);
+    out << "\nSAS (" << closed.name << "): open and closed loop in Bullet -> " << sas_png << "\n";
   };
 }
 

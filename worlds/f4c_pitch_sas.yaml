@@ -7,7 +7,8 @@
 # the same loop is K_theta = -0.1 here (README "Stability augmentation").
 # Without the SAS the phugoid rings (zeta 0.09, period 82 s: worlds/
 # f4c_step_and_recovery.yaml); with it the pitch attitude returns to the trim
-# within about 10 s and the phugoid becomes a slow speed mode.
+# within about 20 s and the phugoid (zeta 0.09 -> 0.49 by `aerobullet modes
+# --feedback theta:delta_e:-0.1`) no longer rings.
 name: f4c_pitch_sas
 description: Trimmed F-4C in Bullet, 2-s elevator pulse, pitch-attitude SAS K_theta = -0.1 (thesis fig. 18).
 aircraft:
@@ -23,7 +24,7 @@ aircraft:
     controllers:
       - {type: pitch_attitude, gain: -0.1}     # u = xi - K z: delta_e = xi + 0.1 (theta - theta_trim)
 simulation:
-  duration_s: 60
+  duration_s: 200
   dt_s: 0.01
   substeps: 2
   engine: bullet
