@@ -49,8 +49,10 @@ void run_gnuplot(const TempDir& dir, const std::string& script, const std::strin
   std::filesystem::rename(tmp_png, png_path, ec);
   if (ec == std::errc::cross_device_link) {  // temp dir on another file system: stage beside the target
     const std::filesystem::path target(png_path);
-    const std::filesystem::path staged =
-        (target.has_parent_path() ? target.parent_path() : ".") / ("." + target.filename().string() + ".tmp");
+    std::string staged_name = ".";  // built piecewise: "literal" + std::string trips GCC 12's -Wrestrict (PR 105651)
+    staged_name += target.filename().string();
+    staged_name += ".tmp";
+    const std::filesystem::path staged = (target.has_parent_path() ? target.parent_path() : ".") / staged_name;
     ec.clear();
     std::filesystem::copy_file(tmp_png, staged, std::filesystem::copy_options::overwrite_existing, ec);
     if (!ec) std::filesystem::rename(staged, target, ec);
@@ -113,13 +115,85 @@ void plot_loglog(const std::vector<XyCurve>& curves, const std::string& title, c
   gp << "set logscale xy\nset grid\nset key top left\nset title " << quoted(title) << "\nset xlabel "
      << quoted(x_label) << "\nset ylabel " << quoted(y_label) << "\nplot ";
   for (size_t i = 0; i < curves.size(); ++i) {
-    const std::string f = (dir.path / ("c" + std::to_string(i) + ".dat")).string();
+    std::string name = "c";  // piecewise, as above
+    name += std::to_string(i);
+    name += ".dat";
+    const std::string f = (dir.path / name).string();
     std::ofstream out(f);
     out.precision(17);
     for (size_t j = 0; j < curves[i].x.size(); ++j) out << curves[i].x[j] << " " << curves[i].y[j] << "\n";
     gp << (i ? ", " : "") << quoted(f) << " using 1:2 with linespoints title " << quoted(curves[i].label);
   }
   gp << "\n";
+  run_gnuplot(dir, gp.str(), png_path);
+}
+
+void plot_root_locus(const RootLocusPlot& plot, const std::string& title, const std::string& png_path) {
+  TempDir dir;
+  const auto write_points = [&dir](const std::string& name, const std::vector<std::complex<double>>& pts) {
+    const std::string f = (dir.path / name).string();
+    std::ofstream out(f);
+    out.precision(17);
+    for (const auto& p : pts) out << p.real() << " " << p.imag() << "\n";
+    return f;
+  };
+  // Branches as gnuplot data blocks ("index i"), separated by two blank lines.
+  const std::string branches = (dir.path / "branches.dat").string();
+  {
+    std::ofstream out(branches);
+    out.precision(17);
+    for (const auto& b : plot.branches) {
+      for (const auto& p : b) out << p.real() << " " << p.imag() << "\n";
+      out << "\n\n";
+    }
+  }
+  std::vector<std::string> clauses;
+  if (!plot.branches.empty()) {
+    clauses.push_back("for [i=0:" + std::to_string(plot.branches.size() - 1) + "] " + quoted(branches) +
+                      " index i using 1:2 with lines lw 1.5 title (i == 0 ? 'loci' : '')");
+  }
+  if (!plot.open_loop_poles.empty()) {
+    clauses.push_back(quoted(write_points("poles.dat", plot.open_loop_poles)) +
+                      " using 1:2 with points pt 2 ps 2.5 lw 2 lc rgb 'black' title 'open-loop poles'");
+  }
+  if (!plot.zeros.empty()) {
+    clauses.push_back(quoted(write_points("zeros.dat", plot.zeros)) +
+                      " using 1:2 with points pt 6 ps 2.5 lw 2 lc rgb 'black' title 'zeros'");
+  }
+  const char* colors[] = {"#d62728", "#1f77b4", "#2ca02c", "#9467bd", "#ff7f0e"};
+  for (size_t i = 0; i < plot.marked.size(); ++i) {
+    clauses.push_back(quoted(write_points("marked" + std::to_string(i) + ".dat", plot.marked[i].poles)) +
+                      " using 1:2 with points pt 7 ps 1.8 lc rgb '" + colors[i % 5] + "' title " +
+                      quoted(plot.marked[i].label));
+  }
+  if (clauses.empty()) throw std::invalid_argument("plot_root_locus: nothing to plot");
+  std::string plot_cmd = "plot ";
+  for (size_t i = 0; i < clauses.size(); ++i) plot_cmd += (i ? ", \\\n  " : "") + clauses[i];
+  plot_cmd += "\n";
+
+  // Aircraft loci span decades (short period ~1 rad/s, phugoid ~0.05 rad/s):
+  // a second panel zooms on the slowest open-loop pole when the largest is
+  // more than 10 times farther from the origin.
+  double small = 0.0, large = 0.0;
+  for (const auto& p : plot.open_loop_poles) {
+    const double r = std::abs(p);
+    large = std::max(large, r);
+    if (r > 1e-9 && (small == 0.0 || r < small)) small = r;
+  }
+  const bool zoom = small > 0.0 && large > 10.0 * small;
+  std::ostringstream gp;
+  gp << "set grid\nset key below font ',9'\nset xzeroaxis lt -1\nset yzeroaxis lt -1\n"
+     << "set xlabel 'Re(s) [rad/s]'\nset ylabel 'Im(s) [rad/s]'\n";
+  if (zoom) {
+    gp << "set multiplot layout 1,2 title " << quoted(title) << "\nset title 'all branches'\n" << plot_cmd;
+    std::ostringstream range;
+    range.precision(6);
+    range << "[" << -3.0 * small << ":" << 3.0 * small << "]";
+    gp << "set title 'near the origin'\nset xrange " << range.str() << "\nset yrange " << range.str() << "\n"
+       << plot_cmd << "unset multiplot\n";
+  } else {
+    gp << "set title " << quoted(title) << "\n" << plot_cmd;
+  }
   run_gnuplot(dir, gp.str(), png_path);
 }
 

@@ -2,6 +2,7 @@
 // PNG plots drawn by gnuplot (Debian's gnuplot-nox, pngcairo terminal): the
 // program writes the data and a gnuplot script to a temporary directory and
 // runs gnuplot on it; the PNG is renamed into place only when gnuplot succeeds.
+#include <complex>
 #include <string>
 #include <vector>
 
@@ -26,5 +27,22 @@ struct XyCurve {
 };
 void plot_loglog(const std::vector<XyCurve>& curves, const std::string& title, const std::string& x_label,
                  const std::string& y_label, const std::string& png_path);
+
+/// A root locus in the s-plane (control/root_locus.h): each branch a line
+/// through its closed-loop poles in gain order, the open-loop poles as x, the
+/// zeros as o, and the closed-loop poles at chosen gains as filled dots; axes
+/// Re(s), Im(s) [rad/s]. When the open-loop poles span more than a decade, a
+/// second panel shows +-3 |slowest non-zero pole| around the origin (the
+/// phugoid beside the short period). Throws as plot_flight.
+struct RootLocusPlot {
+  struct Marked {
+    std::string label;                         ///< legend, e.g. "K = -0.1"
+    std::vector<std::complex<double>> poles;
+  };
+  std::vector<std::vector<std::complex<double>>> branches;
+  std::vector<std::complex<double>> open_loop_poles, zeros;
+  std::vector<Marked> marked;
+};
+void plot_root_locus(const RootLocusPlot& plot, const std::string& title, const std::string& png_path);
 
 }  // namespace tools
