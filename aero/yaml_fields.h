@@ -1,7 +1,8 @@
 #pragma once
 // Shared machinery of the YAML file loaders (aero/aircraft_loader.cpp,
-// aero/scenario_loader.cpp). Internal to aero/: it includes yaml-cpp, which the
-// public loader headers do not.
+// aero/scenario_loader.cpp, and tools/lqr_system.cpp, which links yaml-cpp
+// itself). Not for public headers: it includes yaml-cpp, which the public
+// loader headers do not.
 //
 // What a loader gets from here:
 //  - Reader: the file name; fail() throws LoadError at a YAML mark.
