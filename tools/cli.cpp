@@ -16,6 +16,8 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   commands["trim"] = add_trim_command(app);
   commands["linearize"] = add_linearize_command(app);
   commands["modes"] = add_modes_command(app);
+  commands["rootlocus"] = add_rootlocus_command(app);
+  commands["lqr"] = add_lqr_command(app);
   commands["simulate"] = add_simulate_command(app);
   commands["crosscheck"] = add_crosscheck_command(app);
   commands["demo"] = add_demo_command(app);

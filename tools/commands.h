@@ -14,6 +14,8 @@ Command add_atmosphere_command(CLI::App& app);
 Command add_trim_command(CLI::App& app);
 Command add_linearize_command(CLI::App& app);
 Command add_modes_command(CLI::App& app);
+Command add_rootlocus_command(CLI::App& app);
+Command add_lqr_command(CLI::App& app);
 Command add_simulate_command(CLI::App& app);
 Command add_crosscheck_command(CLI::App& app);
 Command add_demo_command(CLI::App& app);
