@@ -1,5 +1,8 @@
 # control: state-space tools and controllers. aero/ and Eigen only (OpenCV only in control/vision/).
 file(GLOB CONTROL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+# The localization controller (seed 001, section 3).
+file(GLOB CONTROL_LOCALIZATION_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/localization/*.cpp)
+list(APPEND CONTROL_SOURCES ${CONTROL_LOCALIZATION_SOURCES})
 add_library(aerobullet_control ${CONTROL_SOURCES})
 add_library(aerobullet::control ALIAS aerobullet_control)
 set_target_properties(aerobullet_control PROPERTIES EXPORT_NAME control OUTPUT_NAME aerobullet_control)
