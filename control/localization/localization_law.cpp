@@ -2,6 +2,7 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
+#include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -23,17 +24,24 @@ void require_finite(double v, const char* name) {
   if (!std::isfinite(v)) throw std::domain_error(std::string("localization law: ") + name + " is not finite");
 }
 
+/// sigma_min / sigma_max (0 for a zero or non-finite matrix).
+double reciprocal_condition(const Eigen::Matrix3d& M) {
+  if (!M.allFinite()) return 0.0;
+  const Eigen::Vector3d s = Eigen::JacobiSVD<Eigen::Matrix3d>(M).singularValues();
+  return s(0) > 0.0 ? s(2) / s(0) : 0.0;
+}
+
 }  // namespace
 
 LocalizationLaw::LocalizationLaw(const LocalizationLawConfig& config) : c_(config) {
   c_.desired.validate();
   if (!c_.SLB1.allFinite()) throw std::invalid_argument("localization law: SLB1 has non-finite entries");
-  const Eigen::FullPivLU<Eigen::Matrix3d> lu(c_.SLB1);
-  if (lu.rcond() < 1e-12) {
-    throw std::invalid_argument("localization law: SLB1 is singular (reciprocal condition " +
-                                std::to_string(lu.rcond()) + "): K0 of (16) does not exist");
+  const double rc = reciprocal_condition(c_.SLB1);
+  if (rc < 1e-12) {
+    throw std::invalid_argument("localization law: SLB1 is singular (sigma_min/sigma_max = " + std::to_string(rc) +
+                                "): K0 of (16) does not exist");
   }
-  SLB1_inv_ = lu.inverse();
+  SLB1_inv_ = c_.SLB1.inverse();
   if (!c_.J_B.allFinite() || (c_.J_B - c_.J_B.transpose()).norm() > 1e-12 * c_.J_B.norm() ||
       Eigen::LLT<Eigen::Matrix3d>(c_.J_B).info() != Eigen::Success) {
     throw std::invalid_argument("localization law: J_B must be symmetric positive definite");
@@ -115,19 +123,18 @@ LawOutput LocalizationLaw::evaluate_ideal(const LawInputs& in, const Eigen::Vect
                                           const Eigen::Matrix3d& B) const {
   LawOutput out = prepare(in);
   const Eigen::Matrix3d G = out.K0 * out.K1_diag.asDiagonal();
-  const Eigen::FullPivLU<Eigen::Matrix3d> lu(Eigen::Matrix3d::Identity() + G * B);
-  if (lu.rcond() < 1e-14) throw std::domain_error("localization law (ideal): I + K0 K1 B is singular");
-  out.delta_unsaturated_rad = lu.solve(c_.feedforward_rad + G * (out.F - f));
+  const Eigen::Matrix3d M = Eigen::Matrix3d::Identity() + G * B;
+  if (reciprocal_condition(M) < 1e-14) throw std::domain_error("localization law (ideal): I + K0 K1 B is singular");
+  out.delta_unsaturated_rad = M.fullPivLu().solve(c_.feedforward_rad + G * (out.F - f));
   finish(out);
   return out;
 }
 
 RealizabilityReport check_realizability(const Eigen::Vector3d& F, const Eigen::Vector3d& f, const Eigen::Matrix3d& B,
                                         const aero::ControlLimits& limits) {
-  const Eigen::FullPivLU<Eigen::Matrix3d> lu(B);
-  if (lu.rcond() < 1e-14) throw std::domain_error("check_realizability: B is singular, (20) has no solution");
+  if (reciprocal_condition(B) < 1e-14) throw std::domain_error("check_realizability: B is singular, (20) has no solution");
   RealizabilityReport r;
-  r.delta_a_rad = lu.solve(F - f);
+  r.delta_a_rad = B.fullPivLu().solve(F - f);
   r.realizable = true;
   std::ostringstream os;
   for (int j = 0; j < 3; ++j) {
@@ -144,17 +151,24 @@ RealizabilityReport check_realizability(const Eigen::Vector3d& F, const Eigen::V
 }
 
 LocalizationController::LocalizationController(const LocalizationLawConfig& config, const Eigen::Vector3d& mu_s,
-                                               const Eigen::Vector3d& d, double dt_s, FilterHold hold)
+                                               const Eigen::Vector3d& d, double dt_s, FilterHold hold,
+                                               FilteredSignals signals)
     : law_(config),
+      signals_(signals),
       filters_{DifferentiatingFilter(mu_s(0), d(0), dt_s, hold), DifferentiatingFilter(mu_s(1), d(1), dt_s, hold),
-               DifferentiatingFilter(mu_s(2), d(2), dt_s, hold)} {}
+               DifferentiatingFilter(mu_s(2), d(2), dt_s, hold)},
+      setpoint_filters_(filters_) {}
 
 void LocalizationController::reset(const Eigen::Vector3d& angles_rad, const Eigen::Vector3d& rates_rad_s) {
   if (!angles_rad.allFinite() || !rates_rad_s.allFinite()) {
     throw std::invalid_argument("localization controller: reset angles or rates are not finite");
   }
   unwrapped_ = angles_rad;
-  for (int i = 0; i < 3; ++i) filters_[static_cast<size_t>(i)].reset(angles_rad(i), rates_rad_s(i));
+  setpoint_unwrapped_ = angles_rad;
+  for (int i = 0; i < 3; ++i) {
+    filters_[static_cast<size_t>(i)].reset(angles_rad(i), rates_rad_s(i));
+    setpoint_filters_[static_cast<size_t>(i)].reset(angles_rad(i), 0.0);
+  }
   started_ = true;
 }
 
@@ -162,7 +176,9 @@ LawOutput LocalizationController::step(double dt_s, const StepInputs& in) {
   if (!std::isfinite(dt_s) || dt_s <= 0.0) {
     throw std::invalid_argument("localization controller: dt_s must be finite and > 0");
   }
-  if (!in.angles_rad.allFinite()) throw std::invalid_argument("localization controller: angles are not finite");
+  if (!in.angles_rad.allFinite() || !in.setpoints_rad.allFinite()) {
+    throw std::invalid_argument("localization controller: angles or setpoints are not finite");
+  }
   if (!started_) reset(in.angles_rad);
   LawInputs li;
   for (int i = 0; i < 3; ++i) {
@@ -173,9 +189,18 @@ LawOutput LocalizationController::step(double dt_s, const StepInputs& in) {
     est_[static_cast<size_t>(i)] = fl.step(unwrapped_(i));
     li.rates_rad_s(i) = est_[static_cast<size_t>(i)].x_dot;
     li.accelerations_rad_s2(i) = est_[static_cast<size_t>(i)].x_ddot;
+    if (signals_ == FilteredSignals::Consistent) {
+      DifferentiatingFilter& sf = setpoint_filters_[static_cast<size_t>(i)];
+      if (std::abs(dt_s - sf.sample_time_s()) > 1e-12 * sf.sample_time_s()) sf.set_sample_time(dt_s);
+      setpoint_unwrapped_(i) =
+          wrap ? setpoint_unwrapped_(i) + wrap_pi(in.setpoints_rad(i) - setpoint_unwrapped_(i)) : in.setpoints_rad(i);
+      li.setpoints_rad(i) = sf.step(setpoint_unwrapped_(i)).x;
+      li.angles_rad(i) = est_[static_cast<size_t>(i)].x;
+    } else {
+      li.setpoints_rad(i) = in.setpoints_rad(i);
+      li.angles_rad(i) = unwrapped_(i);  // measured angle (unwrapped), as in (44)
+    }
   }
-  li.angles_rad = unwrapped_;  // measured angles (unwrapped), as in (44)
-  li.setpoints_rad = in.setpoints_rad;
   li.u_m_s = in.u_m_s;
   li.alpha_rad = in.alpha_rad;
   li.beta_rad = in.beta_rad;

@@ -126,6 +126,21 @@ struct RealizabilityReport {
 RealizabilityReport check_realizability(const Eigen::Vector3d& F, const Eigen::Vector3d& f, const Eigen::Matrix3d& B,
                                         const aero::ControlLimits& limits);
 
+/// Which signals F of the filtered law sees.
+///  Paper:      F(x^', x, x0), the paper's (37)/(44): measured angle, raw setpoint.
+///  Consistent: F(x^', x^, x0^), angle AND setpoint through the same filter (37).
+/// Why it matters (derived for one channel, f = 0, exact matching, loop gain
+/// g = k~_ii k_i, filter P(s) = mu^2 s^2 + 2 d mu s + 1): with Paper the closed loop is
+///   mu^2 s^4 + 2 d mu s^3 + [1 + g (1 + mu^2/tau^2)] s^2 + g (2a/tau + 2 d mu/tau^2) s + g/tau^2 = 0,
+/// and its high-gain limit (g -> inf) is NOT (15) but
+///   x / x0 = P(s) / ((tau^2 + mu^2) s^2 + (2 a tau + 2 d mu) s + 1):
+/// the filter's d of (42) leaks into the slow dynamics (the paper's values d = 3.3,
+/// mu = 0.5, tau = 5, a = 0.7 give a denominator damping 1.03 instead of 0.7) and P
+/// adds a lead 2 d mu = 3.3 s on the setpoint. With Consistent, H = 1/P multiplies
+/// every term and the high-gain limit is exactly (15) for any mu, d
+/// (tests/control/localization_law_test.cpp measures both).
+enum class FilteredSignals { Paper, Consistent };
+
 /// The law with its three differentiating filters (37): the per-sample
 /// controller. Bank and heading are unwrapped before filtering (a +-pi jump
 /// of the measurement does not reach the filter).
@@ -139,10 +154,12 @@ class LocalizationController {
   /// mu_s, d per angle [theta, phi, psi]; dt_s the sample time. Throws as the
   /// law and the filters.
   LocalizationController(const LocalizationLawConfig& config, const Eigen::Vector3d& mu_s, const Eigen::Vector3d& d,
-                         double dt_s, FilterHold hold = FilterHold::Linear);
+                         double dt_s, FilterHold hold = FilterHold::Linear,
+                         FilteredSignals signals = FilteredSignals::Paper);
 
-  /// Filters start at these angles and rates (the first step() resets to its
-  /// measurement if reset() was never called).
+  /// Filters start at these angles and rates; the setpoint filters (Consistent)
+  /// at the angles (the first step() resets to its measurement if reset() was
+  /// never called).
   void reset(const Eigen::Vector3d& angles_rad, const Eigen::Vector3d& rates_rad_s = Eigen::Vector3d::Zero());
 
   /// One sample: filters, then the law. A dt_s different from the current sample
@@ -156,9 +173,10 @@ class LocalizationController {
 
  private:
   LocalizationLaw law_;
-  std::array<DifferentiatingFilter, 3> filters_;
+  FilteredSignals signals_;
+  std::array<DifferentiatingFilter, 3> filters_, setpoint_filters_;
   std::array<FilterEstimate, 3> est_{};
-  Eigen::Vector3d unwrapped_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d unwrapped_ = Eigen::Vector3d::Zero(), setpoint_unwrapped_ = Eigen::Vector3d::Zero();
   bool started_ = false;
 };
 
