@@ -39,7 +39,8 @@ aero::RigidBodyState with_angles(const aero::RigidBodyState& base, const Eigen::
 
 ParameterDesign design_parameters(const DesignRequirements& req, const aero::AeroModel& model,
                                   const aero::RigidBodyConstants& k,
-                                  const std::vector<aero::OperatingPoint>& conditions) {
+                                  const std::vector<aero::OperatingPoint>& conditions,
+                                  const aero::ControlLimits& limits) {
   if (conditions.empty()) throw std::invalid_argument("design_parameters: conditions is empty");
   for (int i = 0; i < 3; ++i) {
     require_positive(req.tau_s(i), "tau_s");
@@ -69,6 +70,7 @@ ParameterDesign design_parameters(const DesignRequirements& req, const aero::Aer
   }
 
   // Densities, steady f (36) and the transient maxima (35).
+  bool have_report = false;
   r.rho_min_kg_m3 = 1e300;
   r.rho_max_kg_m3 = 0.0;
   for (const aero::OperatingPoint& c : conditions) {
@@ -88,6 +90,16 @@ ParameterDesign design_parameters(const DesignRequirements& req, const aero::Aer
         rates(i) += x(1);
         const EulerAffineForm at = euler_affine_form(model, k, with_angles(c.state, angles, rates), c.controls.thrust_N);
         const double f_i = (at.f + at.B * req.feedforward_rad)(i);
+        // (20): the other channels are at rest on their setpoints, F_j = 0
+        Eigen::Vector3d F = Eigen::Vector3d::Zero();
+        F(i) = x(2);
+        const RealizabilityReport rep = check_realizability(F, at.f + at.B * req.feedforward_rad, at.B, limits);
+        if (!have_report || rep.margin_rad.minCoeff() < r.realizability.margin_rad.minCoeff()) {
+          r.realizability = rep;
+          r.realizability.text = std::string("worst point: ") + angle_name(i) + " step, t = " + std::to_string(t) +
+                                 " s:\n" + rep.text;
+          have_report = true;
+        }
         r.F_max(i) = std::max(r.F_max(i), std::abs(x(2)));
         r.F_minus_f_max(i) = std::max(r.F_minus_f_max(i), std::abs(x(2) - f_i));
       }
@@ -129,6 +141,9 @@ ParameterDesign design_parameters(const DesignRequirements& req, const aero::Aer
   os << "(42) d_i = d0 (1 + 0.5 rho_max k_i)^1/2 = (" << r.d.transpose() << "), rho_max = " << r.rho_max_kg_m3
      << "; with the model's k~: (" << (req.d0 * (Eigen::Vector3d::Ones() + r.k_tilde_model.cwiseProduct(r.k_i)).cwiseSqrt()).transpose()
      << ").\n";
+  os << "(21)-(22) realizability of the asymptotic control delta^a = B^-1 (F - f) (20) along the steps: "
+     << (r.realizability.realizable ? "inside the limits" : "NOT inside the limits") << "; "
+     << r.realizability.text;
   r.explanation = os.str();
   return r;
 }

@@ -27,6 +27,9 @@
 //  - k: k_i = max((35), (36)); k = 10^round(log10(geometric mean of k_i)) unless
 //    requirements.k > 0; kbar_i = k_i / k (only the products k kbar_i matter).
 //  - rho: the condition's density (max over the conditions for (42), min for (35)-(36)).
+//  - realizability (21)-(22): the asymptotic control delta^a = B^-1 (F - f) of (20)
+//    along the same transients, against the aircraft's limits; the point of
+//    smallest margin is reported (absolute deflections, delta_ff included in f).
 #include <Eigen/Core>
 #include <string>
 #include <vector>
@@ -34,6 +37,7 @@
 #include "aero/aero_model.h"
 #include "aero/linearize.h"
 #include "aero/six_dof.h"
+#include "control/localization/localization_law.h"
 
 namespace control::localization {
 
@@ -64,6 +68,7 @@ struct ParameterDesign {
   Eigen::Vector3d k_tilde_model = Eigen::Vector3d::Zero(); ///< diag(u^-2 B K0) of the model at the first condition
   double rho_min_kg_m3 = 0.0, rho_max_kg_m3 = 0.0;
   Eigen::Matrix3d SLB1 = Eigen::Matrix3d::Zero();        ///< S L B1 of the model at the first condition (body axes)
+  RealizabilityReport realizability;                     ///< (21)-(22) at the transient point of smallest margin
   std::string explanation;                               ///< one paragraph per choice
 };
 
@@ -71,8 +76,10 @@ struct ParameterDesign {
 /// (aero::trim's TrimResult::point); the first is the design condition.
 /// Throws std::invalid_argument for no conditions, non-positive tau, a, d0,
 /// Delta, fraction, step or grid < 2, and what the model evaluation throws.
+/// limits: the aircraft's (for the realizability report).
 ParameterDesign design_parameters(const DesignRequirements& req, const aero::AeroModel& model,
                                   const aero::RigidBodyConstants& k,
-                                  const std::vector<aero::OperatingPoint>& conditions);
+                                  const std::vector<aero::OperatingPoint>& conditions,
+                                  const aero::ControlLimits& limits);
 
 }  // namespace control::localization
