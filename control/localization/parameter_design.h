@@ -75,7 +75,8 @@ struct ParameterDesign {
 /// Runs the rules above. conditions: at least one steady operating point
 /// (aero::trim's TrimResult::point); the first is the design condition.
 /// Throws std::invalid_argument for no conditions, non-positive tau, a, d0,
-/// Delta, fraction, step or grid < 2, and what the model evaluation throws.
+/// Delta, fraction, step or grid < 2; std::domain_error from check_realizability
+/// when B is singular at a transient point; and what the model evaluation throws.
 /// limits: the aircraft's (for the realizability report).
 ParameterDesign design_parameters(const DesignRequirements& req, const aero::AeroModel& model,
                                   const aero::RigidBodyConstants& k,
