@@ -14,6 +14,14 @@ namespace aero {
 enum class ControllerKind {
   Sas,  ///< single loops u = xi - K (z - z_ref), optional washout (control/sas.h)
   Lqr,  ///< state feedback u = xi - K (x - x_ref), K by LQR at the trim (control/state_feedback.h)
+  LqTracker,  ///< the paper's LQ tracker toward a reference schedule (control/tracking_controller.h)
+};
+
+/// From t_s on, the reference is the trim plus these offsets (by state name,
+/// SI); entries apply in time order, later ones replacing earlier ones.
+struct ReferenceStep {
+  double t_s = 0.0;
+  std::vector<std::pair<std::string, double>> offsets;
 };
 
 /// One SAS loop. The presets of the file format map onto it:
@@ -47,6 +55,10 @@ struct ControllerSpec {
   std::vector<std::pair<std::string, double>> R_diag;  ///< input weight per name (every input > 0)
   bool discrete = true;  ///< dlqr on the exact ZOH model at the sample period, else continuous lqr
   std::vector<std::pair<std::string, double>> setpoint;  ///< x_ref = trim + offset, per state name
+
+  // LqTracker (with the Lqr fields above for the model and the weights)
+  std::vector<ReferenceStep> reference;  ///< piecewise-constant reference offsets, by time
+  double horizon_s = 0.0;                ///< > 0: finite-horizon tracker (4)-(8); 0: steady state (9)
 };
 
 }  // namespace aero

@@ -18,8 +18,8 @@ namespace {
 
 const std::vector<std::string> kSasPresets = {"pitch_attitude", "pitch_damper", "roll_damper", "yaw_damper",
                                               "heading_hold"};
-const std::vector<std::string> kTypes = {"sas", "pitch_attitude", "pitch_damper", "roll_damper",
-                                         "yaw_damper", "heading_hold", "lqr"};
+const std::vector<std::string> kTypes = {"sas",          "pitch_attitude", "pitch_damper", "roll_damper",
+                                         "yaw_damper",   "heading_hold",   "lqr",          "lq_tracker"};
 constexpr double kDefaultWashoutS = 1.0;
 
 bool angle_signal(const std::string& n) {
@@ -120,13 +120,16 @@ ControllerSpec read_lqr(const Section& s, ControllerSpec c) {
   const bool has_sub = s.has("subsystem"), has_states = s.has("states");
   if (has_sub == has_states) {
     r.fail(s.mark(), s.path(), has_sub ? "gives both 'subsystem' and 'states'" : "needs 'subsystem' or 'states'",
-           "give 'subsystem: longitudinal | lateral' or 'states: [u, w, q, theta]' with 'inputs: [...]'");
+           "give 'subsystem: longitudinal | lateral | attitude' or 'states: [u, w, q, theta]' with 'inputs: [...]'");
   }
   if (has_sub) {
-    const std::string sub = s.choice("subsystem", {"longitudinal", "lateral"}, "", "subsystem");
+    const std::string sub = s.choice("subsystem", {"longitudinal", "lateral", "attitude"}, "", "subsystem");
     if (sub == "longitudinal") {
       c.states = {"u", "w", "q", "theta"};
       c.inputs = {"delta_e", "thrust"};
+    } else if (sub == "attitude") {  // the LQ tracker's model (control/lq_tracker.h)
+      c.states = {"u", "v", "w", "p", "q", "r", "theta", "phi"};
+      c.inputs = {"delta_e", "delta_a", "delta_r", "thrust"};
     } else {
       c.states = {"v", "p", "r", "phi", "psi"};
       c.inputs = {"delta_a", "delta_r"};
@@ -145,8 +148,43 @@ ControllerSpec read_lqr(const Section& s, ControllerSpec c) {
              "add '" + in + ": <weight > 0>'");
     }
   }
-  c.discrete = s.boolean("discrete", true, "design on the exact discretization at the sample period");
-  c.setpoint = read_setpoint(s, c.states);
+  if (c.kind == ControllerKind::Lqr) {
+    c.discrete = s.boolean("discrete", true, "design on the exact discretization at the sample period");
+    c.setpoint = read_setpoint(s, c.states);
+    return c;
+  }
+  const Quantity h = s.quantity({{"horizon_s", 1.0}}, false, 0.0, "the finite horizon in s (absent: steady state (9))");
+  if (h.present) require_positive(r, h, "give a horizon > 0 s, or remove it for the steady-state tracker");
+  c.horizon_s = h.si;
+  const auto list = s.list("reference", true, "reference steps",
+                           "add 'reference: [{t_s: 2, theta_deg: 5}]' (offsets from the trim from t_s on)");
+  std::vector<std::string> keys = {"t_s"};
+  for (const auto& n : c.states) {
+    if (angle_signal(n)) {
+      keys.push_back(n + "_rad");
+      keys.push_back(n + "_deg");
+    } else {
+      keys.push_back(n);
+    }
+  }
+  double last_t = -1.0;
+  for (std::size_t i = 0; i < list->size(); ++i) {
+    const Section e(r, list->at(i), list->field(i), list->mark_of(i), keys, "reference step (t_s and state offsets)");
+    ReferenceStep step;
+    const Quantity t = e.quantity({{"t_s", 1.0}}, true, 0.0, "the time from which the offsets apply, s");
+    require_at_least(r, t, 0.0, "give a time >= 0 s");
+    if (!(t.si > last_t)) fail_at(r, t, "reference times must strictly increase", "list the steps in time order");
+    last_t = t.si;
+    step.t_s = t.si;
+    for (const auto& n : c.states) {
+      const std::string rad = n + "_rad", deg = n + "_deg";  // Alt keeps the key's pointer: keep them alive
+      const Alts alts = angle_signal(n) ? Alts{{rad.c_str(), 1.0}, {deg.c_str(), kDeg}} : Alts{{n.c_str(), 1.0}};
+      const Quantity q = e.quantity(alts, false, 0.0, "the offset of " + n + " from its trim value");
+      if (q.present) step.offsets.emplace_back(n, q.si);
+    }
+    c.reference.push_back(step);
+  }
+  if (c.reference.empty()) r.fail(list->mark, list->path, "is an empty list", "give at least one reference step");
   return c;
 }
 
@@ -157,6 +195,8 @@ ControllerSpec read_controller(const Reader& r, const YAML::Node& node, const st
     keys.push_back("loops");
   } else if (type == "lqr") {
     for (const char* k : {"subsystem", "states", "inputs", "Q_diag", "R_diag", "discrete", "setpoint"}) keys.emplace_back(k);
+  } else if (type == "lq_tracker") {
+    for (const char* k : {"subsystem", "states", "inputs", "Q_diag", "R_diag", "reference", "horizon_s"}) keys.emplace_back(k);
   } else {
     for (const char* k : {"gain", "washout_s", "offset_rad", "offset_deg"}) keys.emplace_back(k);
   }
@@ -168,8 +208,8 @@ ControllerSpec read_controller(const Reader& r, const YAML::Node& node, const st
   if (rate.present) require_positive(r, rate, "give a sample rate > 0 Hz, or remove it to sample every step");
   c.sample_rate_hz = rate.si;
 
-  if (c.type == "lqr") {
-    c.kind = ControllerKind::Lqr;
+  if (c.type == "lqr" || c.type == "lq_tracker") {
+    c.kind = c.type == "lqr" ? ControllerKind::Lqr : ControllerKind::LqTracker;
     return read_lqr(s, c);
   }
   c.kind = ControllerKind::Sas;

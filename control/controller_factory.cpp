@@ -6,6 +6,7 @@
 
 #include "control/sas.h"
 #include "control/state_feedback.h"
+#include "control/tracking_controller.h"
 
 namespace control {
 
@@ -45,13 +46,17 @@ std::shared_ptr<SampledController> make_controller(const aero::ControllerSpec& s
       }
       return std::make_shared<SampledController>(std::make_unique<SasController>(std::move(loops), T));
     }
-    case aero::ControllerKind::Lqr: {
+    case aero::ControllerKind::Lqr:
+    case aero::ControllerKind::LqTracker: {
       if (!ctx.trimmed) {
         throw std::invalid_argument(spec.where + ": an lqr is designed at a trim; the aircraft starts from an explicit "
                                                  "state (fix: start it with 'initial: {trim: ...}')");
       }
       if (ctx.model == nullptr) throw std::invalid_argument(spec.where + ": no aero model to linearize");
       const aero::LinearModel full = aero::linearize(*ctx.model, aero::RigidBodyConstants(ctx.params), ctx.trim);
+      if (spec.kind == aero::ControllerKind::LqTracker) {
+        return std::make_shared<SampledController>(std::make_unique<TrackingController>(spec, full, ctx.trim, T));
+      }
       LqrDesign d = design_lqr(spec, full, ctx.trim, T);
       return std::make_shared<SampledController>(
           std::make_unique<StateFeedbackController>(std::move(d.law), T, d.discrete ? "lqr (discrete)" : "lqr"));

@@ -72,6 +72,27 @@ TEST(ScenarioControllers, LqrBySubsystemOrStates) {
   EXPECT_EQ(c[1].R_diag.size(), 2u);
 }
 
+TEST(ScenarioControllers, LqTrackerReferenceSchedule) {
+  const Scenario s = load_text(kHead +
+                               "      - type: lq_tracker\n"
+                               "        subsystem: attitude\n"
+                               "        Q_diag: {phi: 1}\n"
+                               "        R_diag: {delta_e: 1, delta_a: 1, delta_r: 1, thrust: 1e-8}\n"
+                               "        horizon_s: 30\n"
+                               "        reference:\n"
+                               "          - {t_s: 2, phi_deg: 10}\n"
+                               "          - {t_s: 20, phi_deg: 10, theta_rad: 0.01}\n" +
+                               kTail);
+  const ControllerSpec& c = s.aircraft.at(0).controllers.at(0);
+  EXPECT_EQ(c.kind, ControllerKind::LqTracker);
+  EXPECT_EQ(c.states.size(), 8u);
+  EXPECT_EQ(c.inputs.size(), 4u);
+  EXPECT_DOUBLE_EQ(c.horizon_s, 30.0);
+  ASSERT_EQ(c.reference.size(), 2u);
+  EXPECT_DOUBLE_EQ(c.reference[0].offsets.at(0).second, 10.0 * kDeg);
+  EXPECT_EQ(c.reference[1].offsets.size(), 2u);
+}
+
 // An upset on a trim: degrees converted; the perturbed state keeps v_B (alpha, beta) and
 // has exactly the offset Euler angles and rates (the inverse map of aero/linearize.h).
 TEST(ScenarioControllers, PerturbationOfATrimLoadsAndApplies) {
@@ -136,6 +157,20 @@ TEST(ScenarioControllers, BadControllersNameFileLineFieldAndReason) {
                f + ".states[1]", "listed twice"});
   c.push_back({"controllers not a list", kHead + "      type: lqr  #<-\n" + kTail, "aircraft[0].controllers",
                "must be a list"});
+  const std::string lqt = kHead + "      - type: lq_tracker\n        subsystem: lateral\n        Q_diag: {phi: 1}\n"
+                                  "        R_diag: {delta_a: 1, delta_r: 1}\n";  // lines 5-8
+  c.push_back({"tracker without reference",
+               kHead + "      - type: lq_tracker  #<-\n        subsystem: lateral\n        Q_diag: {phi: 1}\n"
+                       "        R_diag: {delta_a: 1, delta_r: 1}\n" + kTail,
+               f + ".reference", "missing"});
+  c.push_back({"tracker times not increasing",
+               lqt + "        reference:\n          - {t_s: 5, phi_deg: 10}\n          - {t_s: 5}  #<-\n" + kTail,
+               f + ".reference[1].t_s", "strictly increase"});
+  c.push_back({"tracker reference on a state not fed back",
+               lqt + "        reference:\n          - {t_s: 5, theta_deg: 10}  #<-\n" + kTail,
+               f + ".reference[0].theta_deg", "unknown field"});
+  c.push_back({"tracker zero horizon", lqt + "        horizon_s: 0  #<-\n        reference: [{t_s: 1}]\n" + kTail,
+               f + ".horizon_s", "must be > 0"});
   const std::string init = "aircraft:\n  - name: f4c\n    file: @AC\n    initial:\n";  // lines 1-4
   c.push_back({"perturbation of a state",
                init + "      state: {altitude_m: 1000, speed_m_s: 100}\n      perturbation: {phi_deg: 3}  #<-\n" + kTail,

@@ -75,4 +75,22 @@ TEST(ClosedLoop, PitchAttitudeSasDampsThePhugoidInBullet) {
   EXPECT_LT(max_angle_diff(sas, native, 6), 0.02 * kDeg);
 }
 
+// The LQ tracker (worlds/f4c_lq_tracker.yaml): the bank reference of 10 deg is held
+// within 0.1 deg from 5 s to 40 s and the aircraft is wings level again by 45 s, on
+// Bullet and native; the engines agree within 0.02 deg of bank (measured 0.004).
+TEST(ClosedLoop, LqTrackerFollowsTheBankReferenceInBullet) {
+  const control::FlightLog bullet = fly("f4c_lq_tracker.yaml", aero::EngineKind::Bullet);
+  const control::FlightLog native = fly("f4c_lq_tracker.yaml", aero::EngineKind::Native);
+  EXPECT_LT(max_angle_diff(bullet, native, 7), 0.02 * kDeg);
+  for (const auto& s : bullet.samples) {
+    const double phi = aero::euler_state_of(s.state)(7);
+    if (s.t_s >= 5.0 && s.t_s < 40.0) {
+      ASSERT_NEAR(phi, 10.0 * kDeg, 0.1 * kDeg) << "t " << s.t_s;
+    }
+    if (s.t_s >= 45.0) {
+      ASSERT_NEAR(phi, 0.0, 0.1 * kDeg) << "t " << s.t_s;
+    }
+  }
+}
+
 }  // namespace
