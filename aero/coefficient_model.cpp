@@ -1,5 +1,6 @@
 #include "aero/coefficient_model.h"
 
+#include <cmath>
 #include <stdexcept>
 
 #include "aero/rotation.h"
@@ -19,7 +20,8 @@ CoefficientModel::CoefficientModel(const Aircraft& aircraft)
 AeroWrench CoefficientModel::evaluate(const AeroInputs& in) const {
   const double V = in.air.V_m_s, a = in.air.alpha_rad, b = in.air.beta_rad;
   const double qbarS = 0.5 * in.rho_kg_m3 * V * V * g_.S_m2;
-  const double k_lon = g_.cbar_m / (2.0 * V), k_lat = g_.b_m / (2.0 * V);
+  const double half_inv_V = 0.5 / V;
+  const double k_lon = g_.cbar_m * half_inv_V, k_lat = g_.b_m * half_inv_V;  // cbar / 2V, b / 2V
   const double ph = in.w_B_rad_s.x() * k_lat, qh = in.w_B_rad_s.y() * k_lon, rh = in.w_B_rad_s.z() * k_lat;
   const Controls& u = in.controls;
 
@@ -30,15 +32,34 @@ AeroWrench CoefficientModel::evaluate(const AeroInputs& in) const {
   const double Cm = c_.Cm0 + c_.Cma * a + c_.Cmq * qh + c_.Cmde * u.delta_e_rad;
   const double Cn = c_.Cnb * b + c_.Cnp * ph + c_.Cnr * rh + c_.Cnda * u.delta_a_rad + c_.Cndr * u.delta_r_rad;
 
-  const Eigen::Matrix3d R_BW = rotation_body_from_wind_of(in.v_rel_B_m_s);  // no sincos on the hot path
+  // R_BW (thesis 2.16) of v_rel_B without trigonometry, as rotation_body_from_wind_of
+  // (air_data.h), applied to the wind-axis force without forming the matrix:
+  //   R_BW (X, Y, Z) = (ca (cb X - sb Y) - sa Z,  sb X + cb Y,  sa (cb X - sb Y) + ca Z).
+  const double ur = in.v_rel_B_m_s.x(), vr = in.v_rel_B_m_s.y(), wr = in.v_rel_B_m_s.z();
+  const double uw2 = ur * ur + wr * wr;
+  const double uw = std::sqrt(uw2), inv_Vr = 1.0 / std::sqrt(uw2 + vr * vr);
+  double ca = 1.0, sa = 0.0;  // alpha = 0 when u = w = 0 (beta = +-90 deg)
+  if (uw > 0) {
+    const double inv_uw = 1.0 / uw;
+    ca = ur * inv_uw;
+    sa = wr * inv_uw;
+  }
+  const double cb = uw * inv_Vr, sb = vr * inv_Vr;
+  const double X = -CD * qbarS, Y = CY * qbarS, Z = -CL * qbarS;  // wind-axis force
+  const double h = cb * X - sb * Y;
+
   AeroWrench out;
-  out.F_B_N = R_BW * Eigen::Vector3d(-CD, CY, -CL) * qbarS +
-              u.thrust_N * Eigen::Vector3d(t_.X_per_N, 0.0, t_.Z_per_N);
-  out.M_B_N_m = qbarS * Eigen::Vector3d(g_.b_m * Cl, g_.cbar_m * Cm, g_.b_m * Cn) +
-                Eigen::Vector3d(0.0, u.thrust_N * t_.M_m, 0.0);
-  out.dF_B_ds = R_BW * Eigen::Vector3d(0.0, 0.0, -c_.CLadot * k_lon) * qbarS;
+  out.F_B_N = Eigen::Vector3d(ca * h - sa * Z + u.thrust_N * t_.X_per_N, sb * X + cb * Y,
+                              sa * h + ca * Z + u.thrust_N * t_.Z_per_N);
+  out.M_B_N_m = Eigen::Vector3d(qbarS * (g_.b_m * Cl), qbarS * (g_.cbar_m * Cm) + u.thrust_N * t_.M_m,
+                                qbarS * (g_.b_m * Cn));
+  // R_BW (0, 0, -CLadot k_lon qbarS): the third column (-sa, 0, ca) of R_BW
+  const double dZ = -c_.CLadot * k_lon * qbarS;
+  out.dF_B_ds = Eigen::Vector3d(-sa * dZ, 0.0, ca * dZ);
   out.dM_B_ds = Eigen::Vector3d(0.0, qbarS * g_.cbar_m * c_.Cmadot * k_lon, 0.0);
-  out.ds_dvrel = alpha_gradient(in.v_rel_B_m_s);
+  // grad alpha (air_data.h alpha_gradient) = (-w, 0, u) / (u^2 + w^2)
+  const double inv_uw2 = 1.0 / uw2;
+  out.ds_dvrel = Eigen::Vector3d(-wr * inv_uw2, 0.0, ur * inv_uw2);
   return out;
 }
 

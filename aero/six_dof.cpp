@@ -32,7 +32,7 @@ RigidBodyState RigidBodyState::unpack(const StateVector& x) {
 }
 
 RigidBodyConstants::RigidBodyConstants(const SixDofParams& p)
-    : params(p), I_B(p.mass.inertia_B()), I_B_inv(p.mass.inertia_B().inverse()) {}
+    : params(p), I_B(p.mass.inertia_B()), I_B_inv(p.mass.inertia_B().inverse()), inv_mass_kg(1.0 / p.mass.mass_kg) {}
 
 namespace {
 
@@ -49,63 +49,102 @@ namespace {
 inline void fill_aero_inputs(AeroInputs& in, const Eigen::Vector3d& v_B, const Eigen::Vector3d& w_B, double altitude_m,
                              const Eigen::Vector3d& wind_B, const Controls& u, const SixDofParams& p) {
   in.v_rel_B_m_s = v_B - wind_B - p.gust_B_m_s;
-  const double V = in.v_rel_B_m_s.norm();
+  const double ur = in.v_rel_B_m_s.x(), vr = in.v_rel_B_m_s.y(), wr = in.v_rel_B_m_s.z();
+  const double V = std::sqrt(ur * ur + vr * vr + wr * wr);
   if (!(V > 1e-6)) throw_zero_airspeed(V);
   // air_data_from_velocity(v_rel_B), with the norm computed once (V > 0 here)
   in.air.V_m_s = V;
   // atan(w/u) for forward flight (the common case, cheaper than atan2's quadrant logic).
-  in.air.alpha_rad = in.v_rel_B_m_s.x() > 0 ? std::atan(in.v_rel_B_m_s.z() / in.v_rel_B_m_s.x())
-                                            : std::atan2(in.v_rel_B_m_s.z(), in.v_rel_B_m_s.x());
-  in.air.beta_rad = std::asin(std::clamp(in.v_rel_B_m_s.y() / V, -1.0, 1.0));
+  in.air.alpha_rad = ur > 0 ? std::atan(wr / ur) : std::atan2(wr, ur);
+  in.air.beta_rad = std::asin(std::clamp(vr / V, -1.0, 1.0));
   in.w_B_rad_s = w_B;
   in.altitude_m = altitude_m;
   in.rho_kg_m3 = isa1976_density_kg_m3(altitude_m);
   in.controls = u;
 }
 
+/// q / |q| (one division; q non-zero).
+inline Eigen::Quaterniond unit(const Eigen::Quaterniond& q) {
+  const double inv_n = 1.0 / std::sqrt(q.squaredNorm());
+  return {q.w() * inv_n, q.x() * inv_n, q.y() * inv_n, q.z() * inv_n};
+}
+
+/// 3x3 matrix times vector, written out (the same sums, in the same order, as Eigen's product).
+inline Eigen::Vector3d mul(const Eigen::Matrix3d& A, double x, double y, double z) {
+  return {A(0, 0) * x + A(0, 1) * y + A(0, 2) * z, A(1, 0) * x + A(1, 1) * y + A(1, 2) * z,
+          A(2, 0) * x + A(2, 1) * y + A(2, 2) * z};
+}
+
 /// The right-hand side, shared by evaluate_six_dof (which keeps everything) and
-/// six_dof_derivative (whose unused outputs the compiler drops). q_raw is the
-/// state's quaternion, not necessarily unit.
-inline void six_dof_core(const Eigen::Quaterniond& q_raw, const Eigen::Vector3d& v, const Eigen::Vector3d& w,
-                         double altitude_m, const Controls& u, const AeroModel& model, const RigidBodyConstants& k,
-                         StateVector& x_dot, AeroInputs& in, AeroWrench& W, double& s, Eigen::Vector3d& F_B,
-                         Eigen::Vector3d& M_B) {
+/// six_dof_derivative (whose unused outputs the compiler drops: always inlined).
+/// q_raw is the state's quaternion, not necessarily unit. Written in scalars so
+/// that the hot path keeps its values in registers: the rotation is formed once
+/// from the unit quaternion, the steady wind is rotated only when it is not zero,
+/// and divisions by the mass are products with the precomputed 1/m.
+[[gnu::always_inline]] inline void six_dof_core(const Eigen::Quaterniond& q_raw, const Eigen::Vector3d& v,
+                                                const Eigen::Vector3d& w, double altitude_m, const Controls& u,
+                                                const AeroModel& model, const RigidBodyConstants& k,
+                                                StateVector& x_dot, AeroInputs& in, AeroWrench& W, double& s,
+                                                Eigen::Vector3d& F_B, Eigen::Vector3d& M_B) {
   const SixDofParams& p = k.params;
-  const double m = p.mass.mass_kg;
-  const Eigen::Quaterniond q = q_raw.normalized();
+  const double inv_m = k.inv_mass_kg;
+  const Eigen::Quaterniond q = unit(q_raw);
   const Eigen::Matrix3d R_NB = q.toRotationMatrix();
-  const Eigen::Vector3d wind_B = R_NB.transpose() * p.wind_N_m_s;
+  const Eigen::Vector3d& wN = p.wind_N_m_s;
+  Eigen::Vector3d wind_B = Eigen::Vector3d::Zero();  // R_NB^T wind_N
+  const bool windy = wN.x() != 0.0 || wN.y() != 0.0 || wN.z() != 0.0;
+  if (windy) wind_B = R_NB.transpose() * wN;
 
   if (model.uses_air_data()) {
     fill_aero_inputs(in, v, w, altitude_m, wind_B, u, p);
     W = model.evaluate(in);
   }
 
-  const Eigen::Vector3d g_B = p.g_m_s2 * R_NB.row(2).transpose();  // R_NB^T (0, 0, g)
-  const Eigen::Vector3d a0 = W.F_B_N / m + g_B - w.cross(v);  // v_B' at s = 0, (2.20)
-  const double denom = 1.0 - W.ds_dvrel.dot(W.dF_B_ds) / m;
+  const double vx = v.x(), vy = v.y(), vz = v.z(), p_ = w.x(), q_ = w.y(), r_ = w.z();
+  const double g = p.g_m_s2;
+  // v_B' at s = 0, (2.20): F/m + R_NB^T (0, 0, g) - w x v
+  const double a0x = W.F_B_N.x() * inv_m + g * R_NB(2, 0) - (q_ * vz - r_ * vy);
+  const double a0y = W.F_B_N.y() * inv_m + g * R_NB(2, 1) - (r_ * vx - p_ * vz);
+  const double a0z = W.F_B_N.z() * inv_m + g * R_NB(2, 2) - (p_ * vy - q_ * vx);
+  const Eigen::Vector3d& c = W.ds_dvrel;
+  const Eigen::Vector3d& dF = W.dF_B_ds;
+  const double denom = 1.0 - (c.x() * dF.x() + c.y() * dF.y() + c.z() * dF.z()) * inv_m;
   if (!(denom > 1e-9)) throw_non_physical_rate_term(denom);
-  s = W.ds_dvrel.dot(a0 + w.cross(wind_B)) / denom;
-  F_B = W.F_B_N + W.dF_B_ds * s;
+  double cwx = 0.0;  // c . (w x wind_B)
+  if (windy) cwx = c.dot(w.cross(wind_B));
+  s = (c.x() * a0x + c.y() * a0y + c.z() * a0z + cwx) / denom;
+  F_B = W.F_B_N + dF * s;
   M_B = W.M_B_N_m + W.dM_B_ds * s;
 
-  const Eigen::Vector3d v_dot = a0 + W.dF_B_ds * (s / m);
-  const Eigen::Vector3d w_dot = k.I_B_inv * (M_B - w.cross(k.I_B * w));  // (2.21)
-  const Eigen::Quaterniond q_dot_half = q * Eigen::Quaterniond(0.0, w.x(), w.y(), w.z());
+  const double s_m = s * inv_m;
+  // (2.21): w_B' = I^-1 (M - w x I w)
+  const Eigen::Vector3d Iw = mul(k.I_B, p_, q_, r_);
+  const double hx = M_B.x() - (q_ * Iw.z() - r_ * Iw.y());
+  const double hy = M_B.y() - (r_ * Iw.x() - p_ * Iw.z());
+  const double hz = M_B.z() - (p_ * Iw.y() - q_ * Iw.x());
+  const Eigen::Vector3d w_dot = mul(k.I_B_inv, hx, hy, hz);
+  const Eigen::Vector3d p_dot = mul(R_NB, vx, vy, vz);
 
-  x_dot.segment<3>(0) = R_NB * v;
-  x_dot(3) = 0.5 * q_dot_half.w();
-  x_dot(4) = 0.5 * q_dot_half.x();
-  x_dot(5) = 0.5 * q_dot_half.y();
-  x_dot(6) = 0.5 * q_dot_half.z();
-  x_dot.segment<3>(7) = v_dot;
-  x_dot.segment<3>(10) = w_dot;
+  x_dot(0) = p_dot.x();
+  x_dot(1) = p_dot.y();
+  x_dot(2) = p_dot.z();
+  // q' = 1/2 q (x) (0, w)
+  x_dot(3) = 0.5 * (-q.x() * p_ - q.y() * q_ - q.z() * r_);
+  x_dot(4) = 0.5 * (q.w() * p_ + q.y() * r_ - q.z() * q_);
+  x_dot(5) = 0.5 * (q.w() * q_ + q.z() * p_ - q.x() * r_);
+  x_dot(6) = 0.5 * (q.w() * r_ + q.x() * q_ - q.y() * p_);
+  x_dot(7) = a0x + dF.x() * s_m;
+  x_dot(8) = a0y + dF.y() * s_m;
+  x_dot(9) = a0z + dF.z() * s_m;
+  x_dot(10) = w_dot.x();
+  x_dot(11) = w_dot.y();
+  x_dot(12) = w_dot.z();
 }
 
 }  // namespace
 
 AeroInputs make_aero_inputs(const RigidBodyState& x, const Controls& u, const SixDofParams& p) {
-  const Eigen::Matrix3d R_NB = x.q_NB.normalized().toRotationMatrix();
+  const Eigen::Matrix3d R_NB = unit(x.q_NB).toRotationMatrix();  // as six_dof_core
   AeroInputs in;
   fill_aero_inputs(in, x.v_B_m_s, x.w_B_rad_s, x.altitude_m(), R_NB.transpose() * p.wind_N_m_s, u, p);
   return in;

@@ -51,11 +51,15 @@ struct SixDofParams {
   Eigen::Vector3d gust_B_m_s = Eigen::Vector3d::Zero();
 };
 
-/// Precomputed mass data (inverse inertia) so the hot path does no inversions.
+/// Precomputed mass data (inverse mass and inertia) so the hot path does no
+/// inversions or divisions by the mass. Made from params.mass at construction:
+/// after changing params.mass, make a new RigidBodyConstants (the wind and the
+/// gust in params may be changed in place).
 struct RigidBodyConstants {
   explicit RigidBodyConstants(const SixDofParams& p);
   SixDofParams params;
   Eigen::Matrix3d I_B, I_B_inv;
+  double inv_mass_kg = 0.0;  ///< 1 / params.mass.mass_kg
 };
 
 /// Result of one evaluation: the derivative and what produced it (for logs).
