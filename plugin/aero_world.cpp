@@ -1,6 +1,7 @@
 #include "plugin/aero_world.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <mutex>
 #include <sstream>
@@ -26,6 +27,15 @@ std::vector<std::pair<const btDynamicsWorld*, AeroWorld*>>& registry() {
   static std::vector<std::pair<const btDynamicsWorld*, AeroWorld*>> r;
   return r;
 }
+// Bumped (under the mutex) on every registry change. A thread's cached
+// (world -> AeroWorld) pair is valid while the count is the one it was read at.
+std::atomic<unsigned long long> registry_generation{1};
+struct RegistryCache {
+  unsigned long long generation = 0;
+  const btDynamicsWorld* world = nullptr;
+  AeroWorld* self = nullptr;
+};
+thread_local RegistryCache registry_cache;
 
 constexpr int kGyroBits =
     BT_ENABLE_GYROSCOPIC_FORCE_EXPLICIT | BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_WORLD | BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY;
@@ -40,8 +50,23 @@ int gyro_flag(GyroscopicMode mode) {
   return BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY;
 }
 
+// x * 0 is 0 for a finite x and NaN for an infinite or NaN x, so a sum of
+// such products is NaN exactly when a term is not finite (no branch per term).
 bool finite(const aero::RigidBodyState& x) {
-  return x.p_N_m.allFinite() && x.q_NB.coeffs().allFinite() && x.v_B_m_s.allFinite() && x.w_B_rad_s.allFinite();
+  const double z = (x.p_N_m * 0.0).sum() + (x.q_NB.coeffs() * 0.0).sum() + (x.v_B_m_s * 0.0).sum() +
+                   (x.w_B_rad_s * 0.0).sum();
+  return z == z;
+}
+bool finite(const Wrench& w) {
+  const double z = (w.F_B_N * 0.0).sum() + (w.M_B_N_m * 0.0).sum();
+  return z == z;
+}
+
+// btMatrix3x3 (rows) to Eigen.
+Eigen::Matrix3d basis_of(const btMatrix3x3& m) {
+  Eigen::Matrix3d R;
+  R << m[0][0], m[0][1], m[0][2], m[1][0], m[1][1], m[1][2], m[2][0], m[2][1], m[2][2];
+  return R;
 }
 
 std::string vec(const Eigen::Vector3d& v) {
@@ -51,25 +76,37 @@ std::string vec(const Eigen::Vector3d& v) {
   return os.str();
 }
 
-// The state of a body; q_NB_unit = x.q_NB.normalized(), the rotation that
-// WorldFrame::world_to_body / body_to_world apply (computed once here and
-// reused, so the results are those of those functions, bit for bit).
-aero::RigidBodyState read_state(const WorldFrame& f, const btRigidBody& b, const Eigen::Quaterniond& q_BP,
-                                Eigen::Quaterniond& q_NB_unit) {
+// The state of a body: q_NB = (q_UN^-1 q_UP q_PB).normalized(), as
+// f.ned_orientation(q_UP, q_BP) but with one normalization (q_UP from Bullet's
+// basis is unit to rounding) and q_PB = q_BP^-1 precomputed (nullptr: q_BP = 1).
+// Velocities go to B with the body's basis R_UP (Bullet's own attitude, from
+// which q_UP is derived): v_B = R_UB^T v_U with R_UB = R_UP R_BP^T (R_BP
+// nullptr: identity), which is returned for the forces.
+aero::RigidBodyState read_state(const WorldFrame& f, const btRigidBody& b, const Eigen::Quaterniond* q_PB,
+                                const Eigen::Matrix3d* R_BP, Eigen::Matrix3d& R_UB) {
   aero::RigidBodyState x;
   const btTransform& T = b.getWorldTransform();
   x.p_N_m = f.position_to_ned(T.getOrigin());
-  x.q_NB = f.ned_orientation(T.getRotation(), q_BP);
-  q_NB_unit = x.q_NB.normalized();
-  const Eigen::Quaterniond q_BN = q_NB_unit.conjugate();
-  x.v_B_m_s = q_BN * f.to_ned(b.getLinearVelocity());   // f.world_to_body(v_U, x.q_NB)
-  x.w_B_rad_s = q_BN * f.to_ned(b.getAngularVelocity());  // f.world_to_body(w_U, x.q_NB)
+  btQuaternion q_UP;
+  T.getBasis().getRotation(q_UP);
+  Eigen::Quaterniond q_NB = f.ned_from_world(as_eigen(q_UP));
+  if (q_PB) q_NB = q_NB * *q_PB;
+  x.q_NB = q_NB.normalized();
+  R_UB = basis_of(T.getBasis());  // R_UP
+  if (R_BP) R_UB = (R_UB * R_BP->transpose()).eval();
+  const btVector3& v = b.getLinearVelocity();
+  const btVector3& w = b.getAngularVelocity();
+  x.v_B_m_s = R_UB.transpose() * Eigen::Vector3d(v.x(), v.y(), v.z());
+  x.w_B_rad_s = R_UB.transpose() * Eigen::Vector3d(w.x(), w.y(), w.z());
   return x;
 }
 
 aero::RigidBodyState read_state(const WorldFrame& f, const btRigidBody& b, const Eigen::Quaterniond& q_BP) {
-  Eigen::Quaterniond q_NB_unit;
-  return read_state(f, b, q_BP, q_NB_unit);
+  const bool identity = q_BP.coeffs() == Eigen::Quaterniond::Identity().coeffs();
+  const Eigen::Quaterniond q_PB = q_BP.normalized().conjugate();
+  const Eigen::Matrix3d R_BP = q_BP.normalized().toRotationMatrix();
+  Eigen::Matrix3d R_UB;
+  return read_state(f, b, identity ? nullptr : &q_PB, identity ? nullptr : &R_BP, R_UB);
 }
 
 // Solid uniform box with principal moments I_P: I_x = m/3 (b^2 + c^2), cyclic.
@@ -100,6 +137,7 @@ AeroWorld::AeroWorld(btDiscreteDynamicsWorld& world, UpAxis up, double g_m_s2, b
     for (const auto& e : registry())
       if (e.first == &world) throw std::logic_error("AeroWorld: this btDiscreteDynamicsWorld already has an AeroWorld");
     registry().emplace_back(&world, this);
+    registry_generation.fetch_add(1, std::memory_order_release);
   }
   chained_ = PreTickSlot::get(world);
   world.setInternalTickCallback(&AeroWorld::pre_tick, world.getWorldUserInfo(), true);
@@ -109,11 +147,12 @@ AeroWorld::AeroWorld(btDiscreteDynamicsWorld& world, UpAxis up, double g_m_s2, b
 AeroWorld::~AeroWorld() {
   for (auto& [id, a] : aircraft_) detach(a);
   aircraft_.clear();
-  order_.clear();
+  hot_.clear();
   if (callback_installed()) world_.setInternalTickCallback(chained_, world_.getWorldUserInfo(), true);
   std::lock_guard<std::mutex> lock(registry_mutex());
   auto& r = registry();
   r.erase(std::remove_if(r.begin(), r.end(), [this](const auto& e) { return e.second == this; }), r.end());
+  registry_generation.fetch_add(1, std::memory_order_release);
 }
 
 bool AeroWorld::callback_installed() const { return PreTickSlot::get(world_) == &AeroWorld::pre_tick; }
@@ -192,14 +231,23 @@ int AeroWorld::attach(Aircraft a) {
   const int id = next_id_++;
   a.id = id;
   aircraft_.emplace(id, std::move(a));
-  rebuild_order();
+  rebuild_hot();
   return id;
 }
 
-void AeroWorld::rebuild_order() {
-  order_.clear();
-  order_.reserve(aircraft_.size());
-  for (auto& [id, a] : aircraft_) order_.push_back(&a);  // ascending id, like the map
+void AeroWorld::rebuild_hot() {
+  hot_.clear();
+  hot_.reserve(aircraft_.size());
+  for (auto& [id, a] : aircraft_) {  // ascending id, like the map
+    Hot h;
+    h.body = a.body;
+    h.provider = a.provider.get();
+    h.id = id;
+    h.q_PB = a.q_BP.normalized().conjugate();
+    h.principal_is_body = a.q_BP.coeffs() == Eigen::Quaterniond::Identity().coeffs();
+    h.R_BP = a.q_BP.normalized().toRotationMatrix();
+    hot_.push_back(h);
+  }
 }
 
 void AeroWorld::detach(Aircraft& a) {
@@ -219,7 +267,7 @@ void AeroWorld::remove_aircraft(int id) {
   if (it == aircraft_.end()) throw std::out_of_range("AeroWorld::remove_aircraft: no aircraft " + std::to_string(id));
   detach(it->second);
   aircraft_.erase(it);
-  rebuild_order();
+  rebuild_hot();
 }
 
 std::vector<int> AeroWorld::aircraft_ids() const {
@@ -279,12 +327,17 @@ void AeroWorld::check_contacts() {
 }
 
 void AeroWorld::pre_tick(btDynamicsWorld* world, btScalar dt) {
-  AeroWorld* self = nullptr;
-  {
+  RegistryCache& c = registry_cache;
+  const unsigned long long gen = registry_generation.load(std::memory_order_acquire);
+  if (c.generation != gen || c.world != world) {
     std::lock_guard<std::mutex> lock(registry_mutex());
+    c.generation = registry_generation.load(std::memory_order_relaxed);
+    c.world = world;
+    c.self = nullptr;
     for (const auto& e : registry())
-      if (e.first == world) self = e.second;
+      if (e.first == world) c.self = e.second;
   }
+  AeroWorld* self = c.self;
   if (!self) return;
   self->on_pre_tick(dt);
   if (self->chained_) self->chained_(world, dt);
@@ -298,23 +351,24 @@ void AeroWorld::on_pre_tick(btScalar dt) noexcept {
     fail("AeroWorld: exception while checking contacts", -1);
   }
   // Pass 1: states and wrenches (a failure in any aircraft zeroes all wrenches of this substep).
-  for (Aircraft* ap : order_) {
-    Aircraft& a = *ap;
+  for (Hot& a : hot_) {
     const int id = a.id;
     a.wrench = Wrench{};
-    a.q_valid = false;
+    a.R_valid = false;
     if (!status_.ok || !a.body->isInWorld()) continue;
     try {
-      const aero::RigidBodyState x = read_state(frame_, *a.body, a.q_BP, a.q_NB_unit);
+      const aero::RigidBodyState x =
+          read_state(frame_, *a.body, a.principal_is_body ? nullptr : &a.q_PB,
+                     a.principal_is_body ? nullptr : &a.R_BP, a.R_UB);
       if (!finite(x)) {
         fail("aircraft " + std::to_string(id) + ": non-finite state from Bullet: p_N = " + vec(x.p_N_m) +
                  " m, v_B = " + vec(x.v_B_m_s) + " m/s, w_B = " + vec(x.w_B_rad_s) + " rad/s",
              id);
         continue;
       }
-      a.q_valid = true;
+      a.R_valid = true;
       const Wrench w = a.provider->wrench_B(t_s_, dt, x);
-      if (!w.F_B_N.allFinite() || !w.M_B_N_m.allFinite())
+      if (!finite(w))
         fail("aircraft " + std::to_string(id) + ": wrench provider returned a non-finite wrench F_B = " +
                  vec(w.F_B_N) + " N, M_B = " + vec(w.M_B_N_m) + " N m",
              id);
@@ -328,16 +382,19 @@ void AeroWorld::on_pre_tick(btScalar dt) noexcept {
   }
   // Pass 2: net force of this substep = gravity + wrench, whatever was accumulated before.
   // The attitude is the one pass 1 read (the body has not moved since), unless pass 1 skipped it.
-  for (Aircraft* ap : order_) {
-    Aircraft& a = *ap;
+  for (Hot& a : hot_) {
     btRigidBody& b = *a.body;
     if (!b.isInWorld()) continue;
     b.clearForces();
     b.applyGravity();
     if (!status_.ok) continue;
-    if (!a.q_valid) a.q_NB_unit = frame_.ned_orientation(b.getWorldTransform().getRotation(), a.q_BP).normalized();
-    b.applyCentralForce(frame_.to_world(a.q_NB_unit * a.wrench.F_B_N));  // frame_.body_to_world(F_B, q_NB)
-    b.applyTorque(frame_.to_world(a.q_NB_unit * a.wrench.M_B_N_m));
+    if (!a.R_valid) {
+      a.R_UB = basis_of(b.getWorldTransform().getBasis());
+      if (!a.principal_is_body) a.R_UB = (a.R_UB * a.R_BP.transpose()).eval();
+    }
+    const Eigen::Vector3d F_U = a.R_UB * a.wrench.F_B_N, M_U = a.R_UB * a.wrench.M_B_N_m;
+    b.applyCentralForce(btVector3(F_U.x(), F_U.y(), F_U.z()));
+    b.applyTorque(btVector3(M_U.x(), M_U.y(), M_U.z()));
   }
   // Time as t_base + k dt over each run of equal substeps: one rounding, so
   // 120 substeps of 1/240 s give exactly 0.5 s (a running sum gives 0.49999...).

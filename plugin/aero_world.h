@@ -29,7 +29,10 @@
 // setInternalTickCallback(cb, userInfo, true) replaces it) and ONE world user
 // pointer shared by the pre- and post-tick callbacks. AeroWorld:
 //   - never changes the world user pointer (it finds itself through a small
-//     process-wide registry keyed by the world's address);
+//     process-wide registry keyed by the world's address; the callback reads
+//     it through a per-thread cache that is revalidated by a generation count,
+//     so a substep takes no lock unless an AeroWorld was made or destroyed
+//     since the thread's last substep);
 //   - remembers the pre-tick callback installed before it and calls it after
 //     its own work in every substep (so it sees, and may add to, the forces
 //     AeroWorld applied); set_chained_pre_tick() replaces that callback;
@@ -193,10 +196,20 @@ class AeroWorld {
     AircraftOptions options;
     int saved_flags = 0, saved_activation = 0;  // attached bodies: restored on removal
     btVector3 saved_gravity{0, 0, 0};
-    Wrench wrench;  // this substep's
     int id = -1;
-    Eigen::Quaterniond q_NB_unit = Eigen::Quaterniond::Identity();  // this substep's, normalized (pass 1 -> pass 2)
-    bool q_valid = false;                                            // q_NB_unit read in this substep's pass 1
+  };
+  /// What a substep touches, per aircraft, in one flat array in ascending id
+  /// (rebuilt on every add/remove; body and provider are owned by the Aircraft).
+  struct Hot {
+    btRigidBody* body = nullptr;
+    WrenchProvider* provider = nullptr;  // owned by the Aircraft's shared_ptr
+    int id = -1;
+    bool principal_is_body = true;       // q_BP == identity (Ixz = 0): R_BP = I, skipped
+    Eigen::Quaterniond q_PB = Eigen::Quaterniond::Identity();  // q_BP.normalized().conjugate()
+    Eigen::Matrix3d R_BP = Eigen::Matrix3d::Identity();
+    Eigen::Matrix3d R_UB = Eigen::Matrix3d::Identity();  // this substep's attitude (pass 1 -> pass 2)
+    bool R_valid = false;                                // R_UB read in this substep's pass 1
+    Wrench wrench;                                       // this substep's
   };
 
   static void pre_tick(btDynamicsWorld* world, btScalar dt);
@@ -206,14 +219,14 @@ class AeroWorld {
   void detach(Aircraft& a);
   void guard_not_stepping(const char* what) const;
   const Aircraft& get(int id) const;
-  void rebuild_order();  // after every change of aircraft_
+  void rebuild_hot();  // after every change of aircraft_
 
   btDiscreteDynamicsWorld& world_;
   WorldFrame frame_;
   double g_m_s2_;
   btInternalTickCallback chained_ = nullptr;
   std::map<int, Aircraft> aircraft_;
-  std::vector<Aircraft*> order_;  // &aircraft_[id] in ascending id (map nodes are stable)
+  std::vector<Hot> hot_;  // one per aircraft, ascending id (see Hot)
   int next_id_ = 0;
   RunStatus status_;
   double t_s_ = 0.0;          // start of the next substep

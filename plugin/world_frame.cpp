@@ -36,23 +36,6 @@ WorldFrame::WorldFrame(UpAxis up) : up_(up) {
   }
 }
 
-// Written out component by component rather than as R_UN_ * v: a permutation
-// with sign flips is exact, and an inf in one component stays there instead of
-// becoming 0 * inf = NaN in the others.
-btVector3 WorldFrame::to_world(const Eigen::Vector3d& v_N) const {
-  const double n = v_N.x(), e = v_N.y(), d = v_N.z();
-  return up_ == UpAxis::Z ? btVector3(n, -e, -d) : btVector3(n, -d, e);
-}
-
-Eigen::Vector3d WorldFrame::to_ned(const btVector3& v_U) const {
-  const double x = v_U.x(), y = v_U.y(), z = v_U.z();
-  return up_ == UpAxis::Z ? Eigen::Vector3d(x, -y, -z) : Eigen::Vector3d(x, z, -y);
-}
-
-btVector3 WorldFrame::position_to_world(const Eigen::Vector3d& p_N) const { return to_world(p_N); }
-
-Eigen::Vector3d WorldFrame::position_to_ned(const btVector3& p_U) const { return to_ned(p_U); }
-
 btQuaternion WorldFrame::world_orientation(const Eigen::Quaterniond& q_NB, const Eigen::Quaterniond& q_BP) const {
   return as_bt((q_UN_ * q_NB.normalized() * q_BP.normalized()).normalized());
 }

@@ -91,14 +91,23 @@ class WorldFrame {
   /// v_U = R_UN v_N for any free vector (force, velocity, angular velocity,
   /// torque: R_UN is proper, so pseudovectors need no sign change). Exact (no
   /// rounding): R_UN only permutes and negates components.
-  btVector3 to_world(const Eigen::Vector3d& v_N) const;
+  /// (Inline: called per body and substep. Written component by component
+  /// rather than as R_UN_ * v: a permutation with sign flips is exact, and an inf
+  /// in one component stays there instead of becoming 0 * inf = NaN in the others.)
+  btVector3 to_world(const Eigen::Vector3d& v_N) const {
+    const double n = v_N.x(), e = v_N.y(), d = v_N.z();
+    return up_ == UpAxis::Z ? btVector3(n, -e, -d) : btVector3(n, -d, e);
+  }
   /// v_N = R_UN^T v_U. Exact.
-  Eigen::Vector3d to_ned(const btVector3& v_U) const;
+  Eigen::Vector3d to_ned(const btVector3& v_U) const {
+    const double x = v_U.x(), y = v_U.y(), z = v_U.z();
+    return up_ == UpAxis::Z ? Eigen::Vector3d(x, -y, -z) : Eigen::Vector3d(x, z, -y);
+  }
 
   /// p_U = R_UN p_N: N's origin is the Bullet world origin, so a position
   /// converts as a vector. Exact.
-  btVector3 position_to_world(const Eigen::Vector3d& p_N) const;
-  Eigen::Vector3d position_to_ned(const btVector3& p_U) const;
+  btVector3 position_to_world(const Eigen::Vector3d& p_N) const { return to_world(p_N); }
+  Eigen::Vector3d position_to_ned(const btVector3& p_U) const { return to_ned(p_U); }
 
   /// Orientation of the Bullet body (its P frame) in U:
   ///   q_UP = q_UN * q_NB * q_BP, normalized.
@@ -111,6 +120,15 @@ class WorldFrame {
   /// The sign of the returned quaternion is not canonicalized.
   Eigen::Quaterniond ned_orientation(const btQuaternion& q_UP,
                                      const Eigen::Quaterniond& q_BP = Eigen::Quaterniond::Identity()) const;
+
+  /// q_UN^-1 * q_U for any quaternion q_U given in U (not normalized: the
+  /// caller normalizes once). Exact for UpAxis::Z, where it only permutes and
+  /// negates components; Eigen's quaternion product for UpAxis::Y.
+  Eigen::Quaterniond ned_from_world(const Eigen::Quaterniond& q_U) const {
+    // Z-up: q_UN^-1 = (0, -1, 0, 0), and (0, -1, 0, 0) * (w, x, y, z) = (x, -w, z, -y).
+    if (up_ == UpAxis::Z) return Eigen::Quaterniond(q_U.x(), -q_U.w(), q_U.z(), -q_U.y());
+    return q_UN_.conjugate() * q_U;
+  }
 
   /// The Bullet world transform (q_UP, p_U) of a body at p_N with attitude q_NB:
   /// pass to btRigidBody::setWorldTransform / btDefaultMotionState.
