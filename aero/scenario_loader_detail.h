@@ -22,6 +22,22 @@ void require_abs_below(const yaml_fields::Reader& r, const yaml_fields::Quantity
                        const std::string& text);
 void require_isa(const yaml_fields::Reader& r, const yaml_fields::Quantity& q);
 
+/// An explicit initial state and the controls held with it (aircraft only).
+struct StateRead {
+  RigidBodyState state;
+  Controls controls;
+  yaml_fields::Quantity altitude;
+};
+/// `initial.state`; `ac` null: a rigid body (no controls, nothing required).
+StateRead read_state(const yaml_fields::Section& init, const Aircraft* ac);
+/// `initial.trim` into out (kind Trim, the request, north/east); returns the trim altitude.
+double read_trim(const yaml_fields::Section& init, const Aircraft& ac, AircraftInitial& out);
+
+/// One entry of an aircraft's `inputs:` list.
+InputSignal read_input(const yaml_fields::Reader& r, const YAML::Node& node, const std::string& path);
+/// An aircraft entry's `actuators:` section (defaults when absent).
+ActuatorSettings read_actuators(const yaml_fields::Section& aircraft_entry);
+
 WindSettings read_wind(const yaml_fields::Section& root);
 SimulationSettings read_simulation(const yaml_fields::Section& root);
 OutputSettings read_output(const yaml_fields::Section& root);
