@@ -8,18 +8,20 @@
 #include <vector>
 
 #include "aero/input_signal.h"
+#include "aero/localization_spec.h"
 
 namespace aero {
 
 enum class ControllerKind {
   Sas,  ///< single loops u = xi - K (z - z_ref), optional washout (control/sas.h)
   Lqr,  ///< state feedback u = xi - K (x - x_ref), K by LQR at the trim (control/state_feedback.h)
+  Localization,  ///< attitude by the localization method (seed 001 section 3; aero/localization_spec.h)
 };
 
 /// One SAS loop. The presets of the file format map onto it:
 /// pitch_attitude (theta -> delta_e), pitch_damper (q -> delta_e),
 /// roll_damper (p -> delta_a), yaw_damper (r -> delta_r, washout),
-/// heading_hold (psi -> delta_a; the thesis's K_psi loop).
+/// heading_hold (psi -> delta_a; the thesis's K_psi loop), speed_hold (airspeed -> thrust).
 struct LoopSpec {
   std::string measured;                        ///< a signal name of control/signals.h
   InputChannel input = InputChannel::DeltaE;
@@ -47,6 +49,8 @@ struct ControllerSpec {
   std::vector<std::pair<std::string, double>> R_diag;  ///< input weight per name (every input > 0)
   bool discrete = true;  ///< dlqr on the exact ZOH model at the sample period, else continuous lqr
   std::vector<std::pair<std::string, double>> setpoint;  ///< x_ref = trim + offset, per state name
+
+  LocalizationSpec localization;  ///< Localization
 };
 
 }  // namespace aero

@@ -17,9 +17,9 @@ using namespace yaml_fields;
 namespace {
 
 const std::vector<std::string> kSasPresets = {"pitch_attitude", "pitch_damper", "roll_damper", "yaw_damper",
-                                              "heading_hold"};
+                                              "heading_hold", "speed_hold"};
 const std::vector<std::string> kTypes = {"sas", "pitch_attitude", "pitch_damper", "roll_damper",
-                                         "yaw_damper", "heading_hold", "lqr"};
+                                         "yaw_damper", "heading_hold", "lqr", "speed_hold", "localization"};
 constexpr double kDefaultWashoutS = 1.0;
 
 bool angle_signal(const std::string& n) {
@@ -157,6 +157,10 @@ ControllerSpec read_controller(const Reader& r, const YAML::Node& node, const st
     keys.push_back("loops");
   } else if (type == "lqr") {
     for (const char* k : {"subsystem", "states", "inputs", "Q_diag", "R_diag", "discrete", "setpoint"}) keys.emplace_back(k);
+  } else if (type == "localization") {
+    keys.insert(keys.end(), localization_keys().begin(), localization_keys().end());
+  } else if (type == "speed_hold") {
+    for (const char* k : {"gain", "washout_s", "offset"}) keys.emplace_back(k);
   } else {
     for (const char* k : {"gain", "washout_s", "offset_rad", "offset_deg"}) keys.emplace_back(k);
   }
@@ -172,6 +176,7 @@ ControllerSpec read_controller(const Reader& r, const YAML::Node& node, const st
     c.kind = ControllerKind::Lqr;
     return read_lqr(s, c);
   }
+  if (c.type == "localization") return read_localization(s, c);
   c.kind = ControllerKind::Sas;
   if (c.type == "sas") {
     const auto loops = s.list("loops", true, "SAS loops", "add 'loops: [{measured: theta, input: delta_e, gain: -0.1}]'");
@@ -198,6 +203,7 @@ ControllerSpec read_controller(const Reader& r, const YAML::Node& node, const st
   if (c.type == "roll_damper") preset("p", InputChannel::DeltaA, false);
   if (c.type == "yaw_damper") preset("r", InputChannel::DeltaR, true);
   if (c.type == "heading_hold") preset("psi", InputChannel::DeltaA, false);
+  if (c.type == "speed_hold") preset("airspeed", InputChannel::Thrust, false);
   if (!angle_signal(c.loops.front().measured) && (s.has("offset_deg") || s.has("offset_rad"))) {
     r.fail(s.mark(), s.path(), "type " + c.type + " measures a rate and takes no offset", "remove the offset");
   }

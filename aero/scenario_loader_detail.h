@@ -29,5 +29,10 @@ OutputSettings read_output(const yaml_fields::Section& root);
 AircraftInitial::Perturbation read_perturbation(const yaml_fields::Section& initial);
 /// An aircraft entry's `controllers:` list (empty when absent).
 std::vector<ControllerSpec> read_controllers(const yaml_fields::Section& aircraft_entry);
+/// The keys of a `type: localization` entry besides type and sample_rate_hz
+/// (scenario_localization_loader.cpp).
+const std::vector<std::string>& localization_keys();
+/// Fills c.localization from a `type: localization` entry (c.kind set to Localization).
+ControllerSpec read_localization(const yaml_fields::Section& s, ControllerSpec c);
 
 }  // namespace aero::scenario_detail
