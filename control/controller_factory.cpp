@@ -4,6 +4,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "control/localization/localization_flight_controller.h"
 #include "control/sas.h"
 #include "control/state_feedback.h"
 
@@ -56,6 +57,8 @@ std::shared_ptr<SampledController> make_controller(const aero::ControllerSpec& s
       return std::make_shared<SampledController>(
           std::make_unique<StateFeedbackController>(std::move(d.law), T, d.discrete ? "lqr (discrete)" : "lqr"));
     }
+    case aero::ControllerKind::Localization:
+      return std::make_shared<SampledController>(localization::make_localization_controller(spec, ctx, T));
   }
   throw std::invalid_argument(spec.where + ": unknown controller kind");
 }

@@ -19,6 +19,7 @@ struct ControllerContext {
   aero::OperatingPoint trim;               ///< the operating point the controllers hold
   bool trimmed = true;                     ///< false: `trim` is an explicit initial state, not an equilibrium
   double engine_dt_s = 0.0;                ///< the engine's step (sample periods are whole multiples of it)
+  aero::ControlLimits limits;              ///< the aircraft's surface limits (the localization law saturates at them)
 };
 
 /// Sample period of a spec: 1 / sample_rate_hz, or the engine step when no

@@ -17,6 +17,9 @@ SasLoop yaw_damper_loop(double gain, double washout_s) {
 SasLoop heading_hold_loop(double gain, double reference_rad) {
   return {Signal::Psi, aero::InputChannel::DeltaA, gain, 0.0, reference_rad};
 }
+SasLoop speed_hold_loop(double gain, double reference_m_s) {
+  return {Signal::Airspeed, aero::InputChannel::Thrust, gain, 0.0, reference_m_s};
+}
 
 SasController::SasController(std::vector<SasLoop> loops, double period_s)
     : loops_(std::move(loops)), lowpass_(loops_.size(), 0.0), decay_(loops_.size(), 0.0), period_s_(period_s) {

@@ -37,6 +37,7 @@ SasLoop pitch_damper_loop(double gain);                           ///< q -> delt
 SasLoop roll_damper_loop(double gain);                            ///< p -> delta_a
 SasLoop yaw_damper_loop(double gain, double washout_s);           ///< r -> delta_r, washed out
 SasLoop heading_hold_loop(double gain, double reference_rad);     ///< psi -> delta_a (thesis K_psi loop)
+SasLoop speed_hold_loop(double gain, double reference_m_s);       ///< airspeed -> thrust (K > 0: N per m/s)
 
 class SasController final : public Controller {
  public:

@@ -106,6 +106,7 @@ PreparedRun prepare_run(const aero::Scenario& sc, const RunOverrides& ov) {
     cc.trim = b.trim;
     cc.trimmed = a.initial.kind == aero::InitialKind::Trim;
     cc.engine_dt_s = st.dt_s;
+    cc.limits = a.aircraft.limits;
     b.controllers = control::make_controllers(a.controllers, cc);
     b.chain = std::make_unique<control::AircraftChain>(
         model, p, make_actuators(a, u0),
