@@ -22,7 +22,7 @@ aircraft:
         sample_rate_hz: 50
         gain: 2000            # N per m/s: thrust = xi - K (V - V_trim)
       - type: localization
-        sample_rate_hz: 50
+        sample_rate_hz: 100   # every step: at 50 Hz the fast roll loop (12.6 rad/s, damping 0.2) limit-cycles on the aileron limits
         requirements: {tau_s: 5, a: 0.7, d0: 0.2, steady_error_max_rad: 0.0174}
         setpoints:
           - {t_s: 2, phi_deg: 30}

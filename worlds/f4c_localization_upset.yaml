@@ -18,7 +18,7 @@ aircraft:
         sample_rate_hz: 50
         gain: 2000
       - type: localization
-        sample_rate_hz: 50
+        sample_rate_hz: 100   # every step: at 50 Hz the fast roll loop (12.6 rad/s, damping 0.2) limit-cycles on the aileron limits
         requirements: {tau_s: 5, a: 0.7, d0: 0.2, steady_error_max_rad: 0.0174}
 simulation:
   duration_s: 40
