@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "aero/input_signal.h"
+#include "aero/localization_spec.h"
 
 namespace aero {
 
@@ -15,6 +16,7 @@ enum class ControllerKind {
   Sas,  ///< single loops u = xi - K (z - z_ref), optional washout (control/sas.h)
   Lqr,  ///< state feedback u = xi - K (x - x_ref), K by LQR at the trim (control/state_feedback.h)
   LqTracker,  ///< the paper's LQ tracker toward a reference schedule (control/tracking_controller.h)
+  Localization,  ///< attitude by the localization method (seed 001 section 3; aero/localization_spec.h)
 };
 
 /// From t_s on, the reference is the trim plus these offsets (by state name,
@@ -27,7 +29,7 @@ struct ReferenceStep {
 /// One SAS loop. The presets of the file format map onto it:
 /// pitch_attitude (theta -> delta_e), pitch_damper (q -> delta_e),
 /// roll_damper (p -> delta_a), yaw_damper (r -> delta_r, washout),
-/// heading_hold (psi -> delta_a; the thesis's K_psi loop).
+/// heading_hold (psi -> delta_a; the thesis's K_psi loop), speed_hold (airspeed -> thrust).
 struct LoopSpec {
   std::string measured;                        ///< a signal name of control/signals.h
   InputChannel input = InputChannel::DeltaE;
@@ -59,6 +61,8 @@ struct ControllerSpec {
   // LqTracker (with the Lqr fields above for the model and the weights)
   std::vector<ReferenceStep> reference;  ///< piecewise-constant reference offsets, by time
   double horizon_s = 0.0;                ///< > 0: finite-horizon tracker (4)-(8); 0: steady state (9)
+
+  LocalizationSpec localization;  ///< Localization
 };
 
 }  // namespace aero
