@@ -166,18 +166,29 @@ RootLocus root_locus(const aero::Polynomial& numerator, const aero::Polynomial& 
   return root_locus(numerator, denominator, uniform(k_min, k_max, options.initial_samples, "root_locus"), options);
 }
 
-RootLocus root_locus(const StateSpace& sys, const std::string& measured, const std::string& input,
-                     std::vector<double> gains, const RootLocusOptions& options) {
+namespace {
+
+// The state-space locus; *evaluations (if given) counts the closed loops solved.
+RootLocus state_space_locus(const StateSpace& sys, const std::string& measured, const std::string& input,
+                            std::vector<double> gains, const RootLocusOptions& options, int* evaluations) {
   const aero::TransferFunction g = loop_transfer_function(sys, measured, input);
   RootLocus base;
   base.numerator = aero::trim_leading_zeros(g.numerator);
   base.denominator = g.denominator;
   base.open_loop_poles = poles(sys);
   base.open_loop_zeros = base.numerator.degree() < 0 ? Eigen::VectorXcd(0) : roots_or_empty(base.numerator);
-  const PoleFn poles_at = [&sys, &measured, &input](double k) {
+  const PoleFn poles_at = [&sys, &measured, &input, evaluations](double k) {
+    if (evaluations) ++*evaluations;
     return poles(close_loop(sys, SingleLoop{measured, input, k}));
   };
   return run(poles_at, std::move(gains), options, std::move(base));
+}
+
+}  // namespace
+
+RootLocus root_locus(const StateSpace& sys, const std::string& measured, const std::string& input,
+                     std::vector<double> gains, const RootLocusOptions& options) {
+  return state_space_locus(sys, measured, input, std::move(gains), options, nullptr);
 }
 
 RootLocus root_locus(const StateSpace& sys, const std::string& measured, const std::string& input, double k_min,
@@ -317,82 +328,133 @@ void check_design_args(double k_min, double k_max, double V_ref, const GainDesig
 GainDesign design_gain_for_damping(const StateSpace& sys, const std::string& measured, const std::string& input,
                                    const std::string& mode, double zeta_target, double k_min, double k_max,
                                    double V_ref_m_s, const GainDesignOptions& options) {
-  check_design_args(k_min, k_max, V_ref_m_s, options, "design_gain_for_damping");
+  constexpr const char* who = "design_gain_for_damping";
+  check_design_args(k_min, k_max, V_ref_m_s, options, who);
   if (!std::isfinite(zeta_target) || zeta_target < -1.0 || zeta_target > 1.0)
     throw std::invalid_argument("design_gain_for_damping: zeta_target must be in [-1, 1]");
+  if (!(options.zeta_tol > 0.0)) throw std::invalid_argument("design_gain_for_damping: zeta_tol must be positive");
   Evaluator ev{sys, measured, input, V_ref_m_s, options};
-  // f(K) = zeta_mode(K) - target, or NaN when the mode does not exist at K.
-  const auto f = [&](double k) {
-    const auto ms = ev.modes(k);
-    const aero::Mode* m = aero::find_mode(ms, mode);
-    return m ? m->zeta - zeta_target : std::numeric_limits<double>::quiet_NaN();
-  };
-  const std::vector<double> ks = uniform(k_min, k_max, options.scan_samples, "design_gain_for_damping");
-  std::vector<double> fs;
-  for (double k : ks) fs.push_back(f(k));
-
+  const std::vector<double> ks = uniform(k_min, k_max, options.scan_samples, who);
   GainDesign d;
   d.mode = mode;
-  // Brackets: sign changes (or exact hits) between neighbouring defined samples.
-  std::vector<std::pair<double, double>> brackets;
-  for (std::size_t i = 0; i + 1 < ks.size(); ++i)
-    if (!std::isnan(fs[i]) && !std::isnan(fs[i + 1]) && (fs[i] == 0.0 || fs[i] * fs[i + 1] < 0.0))
-      brackets.push_back({ks[i], ks[i + 1]});
-  if (!fs.empty() && fs.back() == 0.0) brackets.push_back({ks[ks.size() - 2], ks.back()});
-  if (brackets.empty()) {
-    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-    for (double v : fs)
-      if (!std::isnan(v)) lo = std::min(lo, v + zeta_target), hi = std::max(hi, v + zeta_target);
+
+  // 1. Anchor: the scan gain nearest the open loop (smallest |K|) where the label exists.
+  std::vector<std::size_t> order(ks.size());
+  for (std::size_t i = 0; i < ks.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t i, std::size_t j) { return std::abs(ks[i]) < std::abs(ks[j]); });
+  double k_anchor = 0.0;
+  std::complex<double> p_anchor;
+  bool anchored = false;
+  for (const std::size_t i : order) {
+    const auto ms = ev.modes(ks[i]);
+    if (const aero::Mode* m = aero::find_mode(ms, mode)) {
+      k_anchor = ks[i];
+      p_anchor = m->eigenvalue;
+      anchored = true;
+      break;
+    }
+  }
+  if (!anchored) {
     std::ostringstream s;
-    s << "no gain in [" << k_min << ", " << k_max << "] gives " << mode << " zeta = " << zeta_target << "; ";
-    if (std::isfinite(lo))
-      s << "over the range " << mode << " zeta spans [" << lo << ", " << hi << "]";
-    else
-      s << "the closed loop has no mode labelled " << mode << " anywhere in the range";
+    s << "no gain in [" << k_min << ", " << k_max << "] gives " << mode << " zeta = " << zeta_target
+      << "; the closed loop has no mode labelled " << mode << " at any of the " << ks.size() << " scan gains";
     d.report = s.str();
     d.evaluations = ev.evaluations;
     return d;
   }
-  std::sort(brackets.begin(), brackets.end(), [](const auto& a, const auto& b) {
-    return std::min(std::abs(a.first), std::abs(a.second)) < std::min(std::abs(b.first), std::abs(b.second));
-  });
-  auto [a, b] = brackets.front();
-  double fa = f(a);
-  const double tol = options.gain_tol_rel * (k_max - k_min);
-  bool broken = false;
-  for (int it = 0; it < options.max_iterations && b - a > tol && fa != 0.0; ++it) {
-    const double m = 0.5 * (a + b), fm = f(m);
-    if (std::isnan(fm)) {
-      broken = true;
-      break;
-    }
-    if (fm == 0.0 || (fa < 0.0) != (fm < 0.0)) {
-      b = m;
-    } else {
-      a = m;
-      fa = fm;
-    }
+
+  // 2. The branch through the anchor pole, on the refined locus.
+  const RootLocus rl = state_space_locus(sys, measured, input, ks, options.tracking, &ev.evaluations);
+  const auto at_anchor = std::find(rl.gains.begin(), rl.gains.end(), k_anchor);
+  if (at_anchor == rl.gains.end()) throw std::logic_error("design_gain_for_damping: anchor gain lost in the locus");
+  const std::size_t ia = static_cast<std::size_t>(at_anchor - rl.gains.begin());
+  Eigen::Index branch = 0;
+  (rl.poles[ia].array() - p_anchor).abs().minCoeff(&branch);
+  const double zero_tol = options.modal.zero_eigenvalue_tol_rad_s;
+  const auto damping = [zero_tol](std::complex<double> p) {
+    const double r = std::abs(p);
+    return r <= zero_tol ? 0.0 : -p.real() / r;
+  };
+  std::vector<double> fs(rl.gains.size());
+  double z_lo = std::numeric_limits<double>::infinity(), z_hi = -z_lo;
+  for (std::size_t i = 0; i < rl.gains.size(); ++i) {
+    const double z = damping(rl.poles[i](branch));
+    fs[i] = z - zeta_target;
+    z_lo = std::min(z_lo, z);
+    z_hi = std::max(z_hi, z);
   }
-  d.found = !broken;
-  d.gain = fa == 0.0 ? a : 0.5 * (a + b);
-  d.bracket_low = a;
-  d.bracket_high = b;
-  d.modes = ev.modes(d.gain);
-  const aero::Mode* m = aero::find_mode(d.modes, mode);
-  d.zeta = m ? m->zeta : std::numeric_limits<double>::quiet_NaN();
-  d.found = d.found && m != nullptr;
+
+  // 3. Brackets on the tracked branch: sign changes (or exact hits) between neighbouring locus gains.
+  std::vector<std::size_t> brackets;  // index i: [gains[i], gains[i + 1]]
+  for (std::size_t i = 0; i + 1 < rl.gains.size(); ++i)
+    if (fs[i] == 0.0 || fs[i] * fs[i + 1] < 0.0) brackets.push_back(i);
+  if (fs.back() == 0.0) brackets.push_back(rl.gains.size() - 2);
+  const auto effort = [&](std::size_t i) { return std::min(std::abs(rl.gains[i]), std::abs(rl.gains[i + 1])); };
+  std::stable_sort(brackets.begin(), brackets.end(), [&](std::size_t i, std::size_t j) { return effort(i) < effort(j); });
+
+  // 4. Bisection on the branch, each midpoint matched to the branch at the lower end; verify.
+  const double tol = options.gain_tol_rel * (k_max - k_min);
+  const auto poles_at = [&](double k) {
+    ++ev.evaluations;
+    return poles(close_loop(sys, SingleLoop{measured, input, k}));
+  };
+  std::ostringstream rejected;
+  int n_rejected = 0;
+  for (const std::size_t ib : brackets) {
+    double a = rl.gains[ib], b = rl.gains[ib + 1], fa = fs[ib];
+    Eigen::VectorXcd Pa = rl.poles[ib];
+    for (int it = 0; it < options.max_iterations && b - a > tol && fa != 0.0; ++it) {
+      const double m = 0.5 * (a + b);
+      Eigen::VectorXcd Pm = match(Pa, poles_at(m));
+      const double fm = damping(Pm(branch)) - zeta_target;
+      if (fm == 0.0) {  // an exact hit (e.g. target 0 and a root inside the zero tolerance)
+        a = b = m;
+        fa = 0.0;
+        Pa = std::move(Pm);
+      } else if ((fa < 0.0) != (fm < 0.0)) {
+        b = m;
+      } else {
+        a = m;
+        fa = fm;
+        Pa = std::move(Pm);
+      }
+    }
+    const double k = fa == 0.0 ? a : 0.5 * (a + b);
+    const std::complex<double> p = k == a ? Pa(branch) : match(Pa, poles_at(k))(branch);
+    const double z = damping(p);
+    if (std::abs(z - zeta_target) > options.zeta_tol) {
+      rejected << (n_rejected++ ? ", " : "") << "K = " << k << " (zeta " << damping(rl.poles[ib](branch)) << " -> "
+               << damping(rl.poles[ib + 1](branch)) << " jumps)";
+      continue;
+    }
+    d.found = true;
+    d.gain = k;
+    d.zeta = z;
+    d.pole = p.imag() < 0.0 ? std::conj(p) : p;
+    d.bracket_low = a;
+    d.bracket_high = b;
+    break;
+  }
+
   std::ostringstream s;
   if (d.found) {
-    s << "K = " << d.gain << " gives " << mode << " zeta = " << d.zeta << " (target " << zeta_target << "); chosen "
-      << "from " << brackets.size() << " crossing(s) in [" << k_min << ", " << k_max
-      << "] as the one with the smallest |K|";
-    if (brackets.size() > 1) {
-      s << "; others near K =";
-      for (std::size_t i = 1; i < brackets.size(); ++i) s << " " << 0.5 * (brackets[i].first + brackets[i].second);
+    d.modes = ev.modes(d.gain);
+    double best = std::numeric_limits<double>::infinity();
+    for (const auto& m : d.modes) {
+      const double dist = std::abs(m.eigenvalue - d.pole);
+      if (dist < best) best = dist, d.label_at_gain = m.name;
     }
+    s << "K = " << d.gain << " gives the " << mode << " branch (labelled at K = " << k_anchor
+      << ", followed by continuity) zeta = " << d.zeta << " (target " << zeta_target << "), pole " << d.pole
+      << ", which modal_analysis labels " << d.label_at_gain << " there; chosen from " << brackets.size()
+      << " crossing(s) in [" << k_min << ", " << k_max << "] as the verified one with the smallest |K|";
+    if (n_rejected) s << "; rejected as jumps: " << rejected.str();
   } else {
-    s << "the " << mode << " mode disappears inside the bracket [" << a << ", " << b
-      << "] (it splits into real roots); no gain reported";
+    s << "no gain in [" << k_min << ", " << k_max << "] gives " << mode << " zeta = " << zeta_target
+      << " (not reachable); along the " << mode << " branch (labelled at K = " << k_anchor
+      << ", followed by continuity) zeta spans [" << z_lo << ", " << z_hi << "]";
+    if (n_rejected) s << "; sign changes that are jumps, not crossings: " << rejected.str();
   }
   d.evaluations = ev.evaluations;
   d.report = s.str();

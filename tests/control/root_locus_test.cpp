@@ -9,7 +9,12 @@
 //  * closed-loop eigenvalues vs roots of Delta(s) + K N(s) (the thesis's
 //    characteristic polynomial of the loop, 5.2.2);
 //  * gain design against a brute-force scan; the thesis's design K_theta = 0.1
-//    (example 5.4) on its printed F-4C matrices.
+//    (example 5.4) on its printed F-4C matrices;
+//  * the F-4C file's roll loop phi -> delta_a, where modal_analysis moves the
+//    "dutch_roll" label to the roll-spiral pair near K = 0.375: the design
+//    against an independent brute-force tracking of the branch on a fine grid
+//    (nearest eigenvalue to the previous one, step 1e-4), and the spiral root
+//    crossing s = 0 at the closed-form gain K = -Delta'(0)/N'(0).
 #include "control/root_locus.h"
 
 #include <gtest/gtest.h>
@@ -23,6 +28,7 @@
 #include "aero/routh_hurwitz.h"
 #include "control/feedback.h"
 #include "tests/aero/thesis_f4c_example.h"
+#include "tests/control/f4c_fixture.h"
 
 namespace {
 
@@ -282,6 +288,128 @@ TEST(GainDesign, MaxMinDampingAgainstBruteForce) {
   EXPECT_NEAR(d.gain, kbest, 2.5e-4) << d.report;  // computed K = -0.1327, zeta_min = 0.607 (short period)
   EXPECT_EQ(d.mode, "short_period");
   EXPECT_LT(d.gain, 0.0);
+}
+
+// ---------------------------------------------------------------- F-4C roll loop, labels that move
+
+struct RollLoop {
+  control::StateSpace sys;
+  double V_m_s;
+};
+RollLoop f4c_file_lateral() {
+  const aero::LinearModel lat = aero::lateral(test_f4c::f4c().full);
+  return {control::make_state_space(lat.A, lat.B, lat.states, lat.inputs),
+          test_f4c::f4c().trim.point.state.v_B_m_s.norm()};
+}
+
+// Independent tracking: closed-loop eigenvalues on a uniform grid k0 -> k1 (step |k1 - k0| / steps),
+// each grid point's pole = the eigenvalue nearest the previous one, starting from p0 at k0.
+struct Track {
+  std::vector<double> k;
+  std::vector<std::complex<double>> p;
+};
+Track brute_track(const control::StateSpace& sys, const std::string& z, const std::string& u, std::complex<double> p0,
+                  double k0, double k1, int steps) {
+  Track t;
+  std::complex<double> prev = p0;
+  for (int i = 0; i <= steps; ++i) {
+    const double k = k0 + (k1 - k0) * i / steps;
+    const Eigen::VectorXcd ev = control::poles(control::close_loop(sys, {z, u, k}));
+    Eigen::Index j;
+    (ev.array() - prev).abs().minCoeff(&j);
+    prev = ev(j);
+    t.k.push_back(k);
+    t.p.push_back(prev);
+  }
+  return t;
+}
+double damping_of(std::complex<double> p) { return std::abs(p) <= 1e-6 ? 0.0 : -p.real() / std::abs(p); }
+
+TEST(GainDesign, F4cRollLoopFollowsTheDutchRollBranchNotItsLabel) {
+  const RollLoop s = f4c_file_lateral();
+  const auto open = aero::modal_analysis(s.sys.A, s.sys.state_names, s.V_m_s);
+  ASSERT_NE(aero::find_mode(open, "dutch_roll"), nullptr);
+  const Track t = brute_track(s.sys, "phi", "delta_a", aero::find_mode(open, "dutch_roll")->eigenvalue, 0.0, 2.0, 20000);
+  // The brute-force branch: the label "dutch_roll" leaves it for the roll-spiral pair (computed near
+  // K = 0.375, where the labelled zeta jumps from 0.115 to 0.289: the old design's false answer
+  // K = 0.375 for a target 0.2; at K = 0.4 the labelled pair has zeta 0.277, the branch 0.116).
+  double z_max = -2.0;
+  for (const auto& p : t.p) z_max = std::max(z_max, damping_of(p));
+  EXPECT_LT(z_max, 0.2);  // computed 0.1258 near K = 0.8
+  {
+    const double k = 0.4;
+    const auto cl = control::close_loop(s.sys, {"phi", "delta_a", k});
+    const auto* dr = aero::find_mode(aero::modal_analysis(cl.A, cl.state_names, s.V_m_s), "dutch_roll");
+    ASSERT_NE(dr, nullptr);
+    EXPECT_GT(std::abs(dr->zeta - damping_of(t.p[3750])), 0.1) << "label on another pair at K = 0.375";
+  }
+
+  // Target 0.2 is not reachable on the tracked branch: a clear "not reachable".
+  const control::GainDesign d2 =
+      control::design_gain_for_damping(s.sys, "phi", "delta_a", "dutch_roll", 0.2, 0.0, 2.0, s.V_m_s);
+  EXPECT_FALSE(d2.found) << d2.report;
+  EXPECT_NE(d2.report.find("not reachable"), std::string::npos) << d2.report;
+
+  // Target 0.12 is reached twice on the branch (rising, then falling): the design returns the
+  // first (smallest |K|) crossing of the brute-force track.
+  const double target = 0.12;
+  std::vector<double> crossings;  // linear interpolation between grid points
+  for (std::size_t i = 0; i + 1 < t.k.size(); ++i) {
+    const double f0 = damping_of(t.p[i]) - target, f1 = damping_of(t.p[i + 1]) - target;
+    if (f0 * f1 < 0.0) crossings.push_back(t.k[i] + f0 / (f0 - f1) * (t.k[i + 1] - t.k[i]));
+  }
+  ASSERT_EQ(crossings.size(), 2u);  // computed K = 0.4829 and 1.447
+  const control::GainDesign d =
+      control::design_gain_for_damping(s.sys, "phi", "delta_a", "dutch_roll", target, 0.0, 2.0, s.V_m_s);
+  ASSERT_TRUE(d.found) << d.report;
+  EXPECT_NEAR(d.gain, crossings[0], 1e-6) << d.report;
+  // Recomputed there: the closed-loop eigenvalue continuing the brute-force branch has zeta = target.
+  const Track t2 = brute_track(s.sys, "phi", "delta_a", t.p[0], 0.0, d.gain, 20000);
+  EXPECT_NEAR(damping_of(t2.p.back()), target, 1e-6);
+  EXPECT_NEAR(std::abs(t2.p.back() - d.pole), 0.0, 1e-6);
+  EXPECT_NEAR(d.zeta, target, 1e-6);
+  // modal_analysis names this pair otherwise there (the label moved); the design says so.
+  EXPECT_NE(d.label_at_gain, "dutch_roll");
+  EXPECT_NE(d.report.find(d.label_at_gain), std::string::npos);
+}
+
+TEST(GainDesign, JumpIsRejectedExactZeroAccepted) {
+  // phi -> delta_a with K < 0 (positive feedback): the spiral root (real) runs through s = 0 into the
+  // right half plane, its zeta jumps from +1 to -1: a sign change for any target but no crossing.
+  const RollLoop s = f4c_file_lateral();
+  const control::GainDesign d =
+      control::design_gain_for_damping(s.sys, "phi", "delta_a", "spiral", 0.5, -2.0, 0.0, s.V_m_s);
+  EXPECT_FALSE(d.found) << d.report;
+  EXPECT_NE(d.report.find("jump"), std::string::npos) << d.report;
+  // Target 0 (neutral, modes.h convention for a zero root) is met where the root is at s = 0:
+  // Delta(s) = s Delta4(s), N(s) = s N4(s) (psi is a free integrator), the spiral root is at 0 when
+  // Delta4(0) + K N4(0) = 0, i.e. K = -Delta'(0) / N'(0) (s^1 coefficients).
+  const aero::TransferFunction g = control::loop_transfer_function(s.sys, "phi", "delta_a");
+  ASSERT_NEAR(g.denominator.coefficient_of_power(0), 0.0, 1e-12);
+  ASSERT_NEAR(g.numerator.coefficient_of_power(0), 0.0, 1e-12);
+  const double k0 = -g.denominator.coefficient_of_power(1) / g.numerator.coefficient_of_power(1);
+  const control::GainDesign d0 =
+      control::design_gain_for_damping(s.sys, "phi", "delta_a", "spiral", 0.0, -2.0, 0.0, s.V_m_s);
+  ASSERT_TRUE(d0.found) << d0.report;
+  EXPECT_NEAR(d0.gain, k0, 1e-6) << d0.report;  // computed -0.004173
+  EXPECT_LE(std::abs(d0.pole), 1e-6);
+}
+
+TEST(GainDesign, MaxMinDampingRollLoopAgainstBruteForce) {
+  // The objective uses no labels: brute force over raw eigenvalues (zero root excluded) agrees.
+  const RollLoop s = f4c_file_lateral();
+  const control::GainDesign d = control::design_gain_max_min_damping(s.sys, "phi", "delta_a", 0.0, 2.0, s.V_m_s);
+  double best = -2.0, kbest = 0.0;
+  for (int i = 0; i <= 4000; ++i) {
+    const double k = 2.0 * i / 4000.0;
+    const Eigen::VectorXcd p = control::poles(control::close_loop(s.sys, {"phi", "delta_a", k}));
+    double z = 2.0;
+    for (Eigen::Index j = 0; j < p.size(); ++j)
+      if (std::abs(p(j)) > 1e-6) z = std::min(z, -p(j).real() / std::abs(p(j)));
+    if (z > best) best = z, kbest = k;
+  }
+  EXPECT_GE(d.zeta, best - 1e-9) << d.report;
+  EXPECT_NEAR(d.gain, kbest, 1e-3) << d.report;
 }
 
 TEST(RootLocus, ErrorsAreClear) {
