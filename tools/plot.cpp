@@ -4,6 +4,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -194,6 +195,39 @@ void plot_root_locus(const RootLocusPlot& plot, const std::string& title, const 
   } else {
     gp << "set title " << quoted(title) << "\n" << plot_cmd;
   }
+  run_gnuplot(dir, gp.str(), png_path);
+}
+
+void plot_recovery_map(const std::vector<RecoveryMapPanel>& panels, const std::string& title,
+                       const std::string& png_path) {
+  if (panels.empty()) throw std::invalid_argument("plot_recovery_map: no panels");
+  TempDir dir;
+  std::ostringstream gp;
+  gp << "set multiplot layout 1," << panels.size() << " title " << quoted(title) << "\n"
+     << "set grid\nset xlabel 'phi0 [deg]'\nset ylabel 'theta0 [deg] (offset from trim)'\nset key outside bottom\n"
+     << "set offsets graph 0.08, graph 0.08, graph 0.08, graph 0.08\n";
+  for (size_t i = 0; i < panels.size(); ++i) {
+    const RecoveryMapPanel& p = panels[i];
+    // A point is recovered only when every case at it is.
+    std::map<std::pair<double, double>, bool> at;
+    for (size_t k = 0; k < p.recovered.size(); ++k) {
+      auto [it, fresh] = at.emplace(std::make_pair(p.phi0_deg[k], p.theta0_deg[k]), p.recovered[k]);
+      if (!fresh) it->second = it->second && p.recovered[k];
+    }
+    std::string base = "m";  // piecewise, as above
+    base += std::to_string(i);
+    const std::string yes = (dir.path / (base + "_yes.dat")).string(), no = (dir.path / (base + "_no.dat")).string();
+    std::ofstream oy(yes), on(no);
+    oy.precision(17);
+    on.precision(17);
+    oy << "nan nan\n";  // never an empty file (gnuplot refuses one)
+    on << "nan nan\n";
+    for (const auto& [xy, ok] : at) (ok ? oy : on) << xy.first << " " << xy.second << "\n";
+    gp << "set title " << quoted(p.title) << "\nplot " << quoted(yes)
+       << " using 1:2 with points pt 7 ps 2 lc rgb '#1a9850' title 'recovered', " << quoted(no)
+       << " using 1:2 with points pt 2 ps 2 lw 2 lc rgb '#d73027' title 'not recovered'\n";
+  }
+  gp << "unset multiplot\n";
   run_gnuplot(dir, gp.str(), png_path);
 }
 

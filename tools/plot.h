@@ -45,4 +45,17 @@ struct RootLocusPlot {
 };
 void plot_root_locus(const RootLocusPlot& plot, const std::string& title, const std::string& png_path);
 
+/// An upset-recovery map (tools/upset_study.h): one panel per controller, each
+/// case a point at (phi0, theta0) [deg], a filled green circle when recovered,
+/// a red cross when not (cases differing in other fields overlap; a point is
+/// drawn recovered only when all its overlapping cases are). Throws as
+/// plot_flight.
+struct RecoveryMapPanel {
+  std::string title;                      ///< e.g. the controller's name and its recovered fraction
+  std::vector<double> phi0_deg, theta0_deg;
+  std::vector<bool> recovered;
+};
+void plot_recovery_map(const std::vector<RecoveryMapPanel>& panels, const std::string& title,
+                       const std::string& png_path);
+
 }  // namespace tools
