@@ -253,3 +253,47 @@ TEST(UpsetJudge, SettlingTimeAndLoadFactorMatchClosedForms) {
 }
 
 }  // namespace
+
+namespace {
+
+// GIVEN a base whose ground lies 500 m below the trim altitude (10668 m) and a
+// nose-down 30 deg upset with no controller WHEN studied THEN the run stops at
+// the ground and is not recovered, its stop reason reported (no crash, status 0);
+// and a base that cannot be flown (an explicit initial state) gives an
+// "error: ..." status from run_upset_case instead of an exception.
+TEST_F(UpsetStudyCli, StoppedOrThrowingRunsAreNotRecoveredAndReported) {
+  std::string text = read(kBase);
+  text.replace(text.find("file: aircraft/"), 15, "file: " + kWorlds + "/aircraft/");
+  text.replace(text.find("  engine: bullet\n"), 0, "  world:\n    ground: {altitude_m: 10168}\n");
+  const fs::path f = dir / "ground.yaml";
+  std::ofstream(f) << text;
+  const CliRun r = run_cli_in_process({"upset-study", f.string(), "--controllers", "none", "--grid",
+                                       "phi_deg=0:0:1,theta_deg=-30:-30:1", "--engine", "native", "--json"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json res = nlohmann::json::parse(r.out)["cases"][0]["results"]["none"];
+  EXPECT_FALSE(res["recovered"].get<bool>());
+  EXPECT_NE(res["status"].get<std::string>(), "ok");
+
+  aero::Scenario base = aero::load_scenario(kBase);
+  base.aircraft[0].initial.kind = aero::InitialKind::State;
+  const tools::CaseResult x = tools::run_upset_case(base, {}, {"c", {}}, {}, {});
+  EXPECT_FALSE(x.recovered);
+  EXPECT_EQ(x.status.rfind("error: ", 0), 0u) << x.status;
+  EXPECT_TRUE(std::isnan(x.t_settle_s));
+}
+
+// GIVEN --plot WHEN studied THEN a PNG (signature ISO/IEC 15948, 5.2) and no
+// temporary file beside it.
+TEST_F(UpsetStudyCli, PlotWritesAPng) {
+  std::vector<std::string> a = kTiny;
+  a.pop_back();  // the table, not JSON
+  const CliRun r = run_cli_in_process(with(a, {"--plot", (dir / "map.png").string()}));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(read(dir / "map.png").rfind(std::string("\x89PNG\r\n\x1a\n", 8), 0), 0u);
+  std::size_t n = 0;
+  for (const auto& e : fs::directory_iterator(dir)) n += e.is_regular_file();
+  EXPECT_EQ(n, 1u);
+  EXPECT_NE(r.out.find("recovered:"), std::string::npos);
+}
+
+}  // namespace
