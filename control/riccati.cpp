@@ -14,6 +14,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
+#include <Eigen/Householder>
 #include <Eigen/QR>
 #include <Eigen/SVD>
 #include <cmath>
@@ -23,6 +24,7 @@
 #include <stdexcept>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace control {
 namespace {
@@ -58,10 +60,23 @@ void check_symmetric(const char* who, const Eigen::MatrixXd& M, const char* name
   }
 }
 
+// Eigenvalues of a symmetric matrix; a diagonal matrix (the usual weights) is its own answer.
+Eigen::VectorXd symmetric_eigenvalues(const Eigen::MatrixXd& M) {
+  bool diagonal = true;
+  for (Eigen::Index j = 0; j < M.cols() && diagonal; ++j)
+    for (Eigen::Index i = 0; i < M.rows(); ++i)
+      if (i != j && M(i, j) != 0.0) {
+        diagonal = false;
+        break;
+      }
+  if (diagonal) return M.diagonal();
+  return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(M, Eigen::EigenvaluesOnly).eigenvalues();
+}
+
 // Q symmetric >= 0.
 void check_psd(const char* who, const Eigen::MatrixXd& M, const char* name) {
   check_symmetric(who, M, name);
-  const Eigen::VectorXd ev = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(M, Eigen::EigenvaluesOnly).eigenvalues();
+  const Eigen::VectorXd ev = symmetric_eigenvalues(M);
   const double scale = std::max(1.0, ev.cwiseAbs().maxCoeff());
   if (ev.minCoeff() < -1e-10 * scale) {
     std::ostringstream s;
@@ -73,7 +88,7 @@ void check_psd(const char* who, const Eigen::MatrixXd& M, const char* name) {
 // R symmetric > 0.
 void check_pd(const char* who, const Eigen::MatrixXd& R) {
   check_symmetric(who, R, "R");
-  const Eigen::VectorXd ev = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(R, Eigen::EigenvaluesOnly).eigenvalues();
+  const Eigen::VectorXd ev = symmetric_eigenvalues(R);
   const double lmax = ev.cwiseAbs().maxCoeff();
   if (!(ev.minCoeff() > 1e-12 * lmax) || lmax == 0.0) {
     std::ostringstream s;
@@ -83,32 +98,61 @@ void check_pd(const char* who, const Eigen::MatrixXd& R) {
   }
 }
 
+// Smallest singular value of the wide M (n x (n + m)) when it may be <= thr;
+// otherwise any lower bound of it above thr.  sigma(M) = sigma(R) for the QR
+// factorization M^H = Q R (R n x n), and sigma_min(R) = 1 / |R^{-1}|_2 >=
+// 1 / |R^{-1}|_F: one Householder QR and a triangular inverse decide the
+// usual, clearly controllable case; the Jacobi SVD runs only when the bound
+// is <= thr (sigma_min < sqrt(n) thr).  Both are backward stable, errors
+// ~ eps |M| << thr.
+template <class Matrix>
+double smallest_singular_value_unless_above(const Matrix& M, double thr) {
+  using Dense = Eigen::Matrix<typename Matrix::Scalar, Eigen::Dynamic, Eigen::Dynamic>;
+  const Eigen::Index n = M.rows();
+  const Eigen::HouseholderQR<Dense> qr(M.adjoint());
+  const Dense R = qr.matrixQR().topRows(n).template triangularView<Eigen::Upper>();
+  const Dense R_inv = R.template triangularView<Eigen::Upper>().solve(Dense::Identity(n, n));
+  const double bound = 1.0 / R_inv.norm();
+  if (std::isfinite(bound) && bound > thr) return bound;
+  return Eigen::JacobiSVD<Dense>(M).singularValues()(n - 1);
+}
+
 // PBH test on the eigenvalues that need stabilizing.
 void check_stabilizable(const char* who, const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, bool discrete) {
   const Eigen::Index n = A.rows(), m = B.cols();
   Eigen::EigenSolver<Eigen::MatrixXd> es(A, false);
   if (es.info() != Eigen::Success) throw std::runtime_error(std::string(who) + ": eigenvalues of A did not converge");
-  const double a_norm = std::max(1.0, A.operatorNorm());
-  Eigen::MatrixXd AB(n, n + m);
-  AB << A, B;
-  const double ab_norm = std::max(1.0, AB.operatorNorm());
+  // The 2-norms (each a symmetric eigenproblem) only when needed: |A|_2 <= |A|_F, so an
+  // eigenvalue with Re lambda < -1e-9 max(1, |A|_F) needs no test.
+  const double a_frobenius = std::max(1.0, A.norm());
+  double a_norm = -1.0, ab_norm = -1.0;
   for (Eigen::Index i = 0; i < n; ++i) {
     const std::complex<double> lambda = es.eigenvalues()(i);
-    const bool needs = discrete ? std::abs(lambda) >= 1.0 - 1e-9 : lambda.real() >= -1e-9 * a_norm;
+    bool needs = discrete ? std::abs(lambda) >= 1.0 - 1e-9 : lambda.real() >= -1e-9 * a_frobenius;
+    if (needs && !discrete) {
+      if (a_norm < 0.0) a_norm = std::max(1.0, A.operatorNorm());
+      needs = lambda.real() >= -1e-9 * a_norm;
+    }
     // A conjugate pair has the same rank test: do the one with imag >= 0; a real
     // eigenvalue in real arithmetic (cheaper).
     if (!needs || lambda.imag() < 0.0) continue;
+    if (ab_norm < 0.0) {
+      Eigen::MatrixXd AB(n, n + m);
+      AB << A, B;
+      ab_norm = std::max(1.0, AB.operatorNorm());
+    }
     double smin = 0.0;
+    const double thr = 1e-9 * ab_norm;
     if (lambda.imag() == 0.0) {
       Eigen::MatrixXd M(n, n + m);
       M << A - lambda.real() * Eigen::MatrixXd::Identity(n, n), B;
-      smin = Eigen::JacobiSVD<Eigen::MatrixXd>(M).singularValues()(n - 1);
+      smin = smallest_singular_value_unless_above(M, thr);
     } else {
       Eigen::MatrixXcd M(n, n + m);
       M << A.cast<std::complex<double>>() - lambda * Eigen::MatrixXcd::Identity(n, n), B.cast<std::complex<double>>();
-      smin = Eigen::JacobiSVD<Eigen::MatrixXcd>(M).singularValues()(n - 1);
+      smin = smallest_singular_value_unless_above(M, thr);
     }
-    if (smin <= 1e-9 * ab_norm) {
+    if (smin <= thr) {
       std::ostringstream s;
       s << "(A, B) is not stabilizable: the eigenvalue " << lambda.real() << (lambda.imag() < 0 ? " - " : " + ")
         << std::abs(lambda.imag()) << "i of A, " << (discrete ? "|lambda| >= 1" : "Re lambda >= 0")
@@ -137,6 +181,49 @@ Eigen::MatrixXd gain_matrix(const Eigen::MatrixXd& B, const Eigen::MatrixXd& R) 
 
 [[noreturn]] void no_solution(const char* who, const std::string& what) {
   throw std::runtime_error(std::string(who) + ": " + what);
+}
+
+// In-place inverse of the square M by Gauss-Jordan elimination with partial (row)
+// pivoting (Higham, "Accuracy and Stability of Numerical Algorithms", 2nd ed.,
+// 14.4: same pivots as LU with partial pivoting, forward error of the same
+// order as inversion by LU; N^3 multiply-adds, half those of LU + inverse).
+// log_abs_det = sum log |pivot|.  Returns false at a zero or non-finite pivot.
+// pivots / column / row: workspace of size N.
+bool gauss_jordan_inverse(Eigen::MatrixXd& M, std::vector<Eigen::Index>& pivots, Eigen::VectorXd& column,
+                          Eigen::VectorXd& row, double& log_abs_det) {
+  const Eigen::Index N = M.rows();
+  log_abs_det = 0.0;
+  for (Eigen::Index k = 0; k < N; ++k) {
+    Eigen::Index p = 0;
+    const double amax = M.col(k).tail(N - k).cwiseAbs().maxCoeff(&p);
+    if (!(amax > 0.0) || !std::isfinite(amax)) return false;
+    p += k;
+    pivots[static_cast<std::size_t>(k)] = p;
+    if (p != k) M.row(p).swap(M.row(k));
+    const double inv_pivot = 1.0 / M(k, k);
+    log_abs_det += std::log(std::abs(M(k, k)));
+    // Row k <- row k / pivot (with M(k, k) <- 1 / pivot); every other row i <- row i - M(i, k) row k,
+    // column k <- -M(i, k) / pivot: one rank-1 update, column by column (contiguous).
+    column = M.col(k);
+    column(k) = 0.0;
+    M(k, k) = 1.0;
+    row = M.row(k).transpose() * inv_pivot;
+    M.row(k) = row.transpose();
+    M.col(k).setZero();
+    M(k, k) = inv_pivot;
+    const double* __restrict c = column.data();
+    for (Eigen::Index j = 0; j < N; ++j) {
+      double* __restrict m = M.data() + j * N;  // column j (contiguous, column-major)
+      const double r = row(j);
+      for (Eigen::Index i = 0; i < N; ++i) m[i] -= r * c[i];
+    }
+  }
+  // (P M)^{-1} P = M^{-1}: undo the row interchanges as column interchanges, last first.
+  for (Eigen::Index k = N - 1; k >= 0; --k) {
+    const Eigen::Index p = pivots[static_cast<std::size_t>(k)];
+    if (p != k) M.col(p).swap(M.col(k));
+  }
+  return true;
 }
 
 // Solves Ac^T E + E Ac = C for real Ac with no eigenvalue pair lambda_i + conj(lambda_j) = 0
@@ -215,39 +302,46 @@ RiccatiSolution solve_care(const Eigen::MatrixXd& A_in, const Eigen::MatrixXd& B
   Eigen::MatrixXd Z(2 * n, 2 * n);
   Z << A, -G, -Q, -A.transpose();
   RiccatiSolution sol;
-  bool converged = false, scaling = true;
+  Eigen::MatrixXd Zinv(2 * n, 2 * n), Znew(2 * n, 2 * n);
+  Eigen::VectorXd column(2 * n), row(2 * n);
+  std::vector<Eigen::Index> pivots(static_cast<std::size_t>(2 * n));
+  bool converged = false, scaling = true, last_unscaled = false;
   double last_change = std::numeric_limits<double>::infinity();
   for (int k = 0; k < 100; ++k) {
     sol.iterations = k + 1;
-    const Eigen::PartialPivLU<Eigen::MatrixXd> lu(Z);
-    // Only an exactly singular iterate stops here: an ill-conditioned one (badly
-    // scaled states, slow modes) still converges, and the residual check decides.
-    if (!(lu.rcond() > 0.0) || !lu.matrixLU().allFinite()) {
+    // Only an exactly singular iterate stops here (a zero or non-finite pivot; the
+    // condition estimate is computed for the message only): an ill-conditioned one
+    // (badly scaled states, slow modes) still converges, and the residual check decides.
+    Zinv = Z;
+    double log_det = 0.0;
+    if (!gauss_jordan_inverse(Zinv, pivots, column, row, log_det)) {
       std::ostringstream s;
       s << "the Hamiltonian [[A, -G], [-Q, -A^T]] has eigenvalues on or near the imaginary axis (sign-function "
            "iterate singular, rcond "
-        << lu.rcond() << " at step " << k + 1
+        << Eigen::PartialPivLU<Eigen::MatrixXd>(Z).rcond() << " at step " << k + 1
         << "): (Q, A) has an unobservable mode on the imaginary axis, so no stabilizing solution exists";
       no_solution(who, s.str());
     }
-    const Eigen::MatrixXd Zinv = lu.inverse();
     if (!Zinv.allFinite()) no_solution(who, "the sign-function iterate overflowed at step " + std::to_string(k + 1));
-    double c = 1.0;
-    if (scaling) {
-      // c = |det Z|^{-1/(2n)} from the LU diagonal, in logs (no overflow).
-      const double log_det = lu.matrixLU().diagonal().cwiseAbs().array().log().sum();
-      c = std::exp(-log_det / static_cast<double>(2 * n));
-    }
-    const Eigen::MatrixXd Znew = 0.5 * (c * Z + Zinv / c);
+    // c = |det Z|^{-1/(2n)} from the pivots, in logs (no overflow).
+    const double c = scaling ? std::exp(-log_det / static_cast<double>(2 * n)) : 1.0;
+    const bool scaled = scaling;
+    Znew = 0.5 * (c * Z + Zinv / c);
     const double change = (Znew - Z).lpNorm<1>() / std::max(1.0, Znew.lpNorm<1>());
-    Z = Znew;
+    Z.swap(Znew);
     if (change < 1e-2) scaling = false;  // quadratic phase: scaling no longer helps
-    // Converged when the change is at round-off level, or stops decreasing once small.
-    if (change <= 1e-14 || (change < 1e-9 && change >= last_change)) {
+    // Converged when the change is at round-off level, or stops decreasing once small,
+    // or (two unscaled steps in the quadratic phase, change_k ~ C change_{k-1}^2) the
+    // next change predicted from C = change / last_change^2 is far below round-off:
+    // then this iterate is already exact to working precision.
+    const bool predicted = !scaled && last_unscaled && change < 1e-6 &&
+                           change / (last_change * last_change) * change * change < 1e-17;
+    if (change <= 1e-14 || (change < 1e-9 && change >= last_change) || predicted) {
       converged = true;
       break;
     }
     last_change = change;
+    last_unscaled = !scaled;
   }
   if (!converged) {
     std::ostringstream s;
@@ -263,10 +357,13 @@ RiccatiSolution solve_care(const Eigen::MatrixXd& A_in, const Eigen::MatrixXd& B
   if (qr.rank() < n) no_solution(who, "the stable invariant subspace of the Hamiltonian is not a graph [I; X]");
   sol.X = sym(qr.solve(rhs));
 
+  const double q_norm = Q.norm();
   auto evaluate = [&](const Eigen::MatrixXd& X, double& residual) {
-    const Eigen::MatrixXd res = A.transpose() * X + X * A - X * G * X + Q;
+    const Eigen::MatrixXd AtX = A.transpose() * X;
+    const Eigen::MatrixXd XGX = X * G * X;
+    const Eigen::MatrixXd res = AtX + AtX.transpose() - XGX + Q;  // X A = (A^T X)^T, X symmetric
     residual = res.norm();
-    const double terms = Q.norm() + 2.0 * (A.transpose() * X).norm() + (X * G * X).norm();
+    const double terms = q_norm + 2.0 * AtX.norm() + XGX.norm();
     return std::pair{res, residual / std::max(terms, std::numeric_limits<double>::min())};
   };
   auto [res, rel] = evaluate(sol.X, sol.residual);
@@ -275,7 +372,7 @@ RiccatiSolution solve_care(const Eigen::MatrixXd& A_in, const Eigen::MatrixXd& B
   // (A - G X)^T E + E (A - G X) = -Res(X).  Needed when the sign function is
   // inaccurate (badly scaled states, nearly defective eigenvalues of A, as in
   // the 12-state aircraft with its position integrators); kept only if it helps.
-  for (int step = 0; step < 4 && sol.relative_residual > 1e-14; ++step) {
+  for (int step = 0; step < 4 && sol.relative_residual > 1e-13; ++step) {
     Eigen::MatrixXd E;
     if (!solve_lyapunov(A - G * sol.X, -res, E)) break;
     const Eigen::MatrixXd X1 = sym(sol.X + E);

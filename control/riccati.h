@@ -24,13 +24,20 @@
 //    with determinant scaling c_k = |det Z_k|^{-1/(2n)} (Byers, "Solving the
 //    algebraic Riccati equation with the matrix sign function", Lin. Alg.
 //    Appl. 85, 1987; Gardiner & Laub, Int. J. Control 44, 1986). The scaling
-//    is switched off once the iteration is in its quadratic phase.
+//    is switched off once the iteration is in its quadratic phase.  Z^{-1} and
+//    det Z come from one in-place Gauss-Jordan elimination with partial
+//    pivoting (the pivots of LU with partial pivoting; Higham, Accuracy and
+//    Stability of Numerical Algorithms, 14.4).  Stop: relative change <= 1e-14,
+//    or < 1e-9 and no longer decreasing, or (two unscaled steps) the next
+//    change predicted by quadratic convergence, C d_k^2 with C = d_k / d_{k-1}^2,
+//    below 1e-17.
 //    W = sign(H) satisfies (W + I) [I; X] = 0 on the stable invariant
 //    subspace span [I; X], so X is the least-squares solution of
 //        [W12; W22 + I] X = -[W11 + I; W21]   (2n x n, overdetermined, QR),
-//    then refined by up to 4 Newton (Kleinman 1968) steps X += E,
-//    (A - G X)^T E + E (A - G X) = -Res(X), each a Bartels-Stewart Lyapunov
-//    solve on Eigen's complex Schur form (kept only while the residual drops).
+//    then, only if its relative residual exceeds 1e-13, refined by up to 4
+//    Newton (Kleinman 1968) steps X += E, (A - G X)^T E + E (A - G X) = -Res(X),
+//    each a Bartels-Stewart Lyapunov solve on Eigen's complex Schur form (kept
+//    only while the residual drops).
 //  - DARE: structure-preserving doubling algorithm, SDA (Chu, Fan & Lin,
 //    "A structure-preserving doubling algorithm for discrete-time algebraic
 //    Riccati equations", Lin. Alg. Appl. 396, 2005, algorithm SDA):
@@ -51,7 +58,9 @@
 //  - (A, B) stabilizable by the PBH test: for every eigenvalue lambda of A with
 //    Re lambda >= -1e-9 max(1, |A|_2) (CARE) or |lambda| >= 1 - 1e-9 (DARE),
 //    the smallest singular value of [A - lambda I, B] must exceed
-//    1e-9 max(1, |[A, B]|_2).  A defective (Jordan) eigenvalue is computed
+//    1e-9 max(1, |[A, B]|_2) (decided by the lower bound 1 / |R^{-1}|_F from
+//    the QR factorization [A - lambda I, B]^H = Q R when that suffices, else
+//    by the Jacobi SVD).  A defective (Jordan) eigenvalue is computed
 //    with an error ~ eps^(1/k), which can hide an uncontrollable multiple
 //    eigenvalue from the test; the solve then fails with std::runtime_error.
 // The inputs are symmetrized ((Q + Q^T)/2) before use.

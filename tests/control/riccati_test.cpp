@@ -14,8 +14,11 @@
 //    the same finite-horizon problem (stacked x = Phi x0 + Gamma u, an exact
 //    quadratic program, no Riccati equation involved), and its limit for a long
 //    horizon equal to the DARE solution;
+//  - the 12-state F-4C (worlds/aircraft/f4c.yaml at its trim, the benchmark
+//    problem): residual, stability and Potter's eigenvector method again;
 //  - ill-posed problems give std::invalid_argument / std::runtime_error naming
-//    the failing condition.
+//    the failing condition; a nearly uncontrollable unstable mode against its
+//    PBH singular value computed by hand.
 // Eigen 3.4 + GCC 12 -O2: false -Wmaybe-uninitialized inside Eigen's headers
 // (see aero/modes.cpp); the pragma covers Eigen's text only.
 #pragma GCC diagnostic push
@@ -28,6 +31,8 @@
 #include "control/riccati.h"
 
 #include <gtest/gtest.h>
+
+#include "tests/control/f4c_fixture.h"
 
 #include <cmath>
 #include <limits>
@@ -149,6 +154,49 @@ TEST(Care, StabilizableButUncontrollableStableModeIsAccepted) {
   EXPECT_NEAR(s.X(0, 0), 0.5, 1e-13);
   EXPECT_NEAR(s.X(1, 1), 2.0 + std::sqrt(5.0), 1e-12);
   EXPECT_NEAR(s.X(0, 1), 0.0, 1e-12);
+}
+
+TEST(Care, F4cTwelveStatesMatchesPotter) {
+  // The benchmark problem (tests/bench/control_bench.cpp): Q = I, R = I except the thrust weight
+  // 1e-8 N^-2.  Position integrators make the Hamiltonian nearly singular: the accuracy case.
+  const aero::LinearModel& m = test_f4c::f4c().full;
+  const Eigen::Index n = m.A.rows(), nu = m.B.cols();
+  ASSERT_EQ(n, 12);
+  MatrixXd R = MatrixXd::Identity(nu, nu);
+  for (std::size_t j = 0; j < m.inputs.size(); ++j)
+    if (m.inputs[j] == "thrust") R(static_cast<Eigen::Index>(j), static_cast<Eigen::Index>(j)) = 1e-8;
+  const MatrixXd Q = MatrixXd::Identity(n, n);
+  const auto s = control::solve_care(m.A, m.B, Q, R);
+  EXPECT_LT(s.relative_residual, 1e-13);
+  const MatrixXd G = m.B * R.inverse() * m.B.transpose();
+  EXPECT_TRUE(hurwitz(m.A - G * s.X));
+  MatrixXd H(2 * n, 2 * n);
+  H << m.A, -G, -Q, -m.A.transpose();
+  Eigen::ComplexEigenSolver<MatrixXd> es(H);
+  Eigen::MatrixXcd U(2 * n, n);
+  int k = 0;
+  for (int i = 0; i < 2 * n; ++i)
+    if (es.eigenvalues()(i).real() < 0) U.col(k++) = es.eigenvectors().col(i);
+  ASSERT_EQ(k, n);
+  const MatrixXd X_potter = (U.bottomRows(n) * U.topRows(n).partialPivLu().inverse()).real();
+  EXPECT_LT((s.X - X_potter).norm(), 1e-8 * s.X.norm());
+}
+
+TEST(RiccatiErrors, NearlyUncontrollableUnstableModeIsRejected) {
+  // A = diag(1, -1), B = [e; 1]: at lambda = 1, [A - I, B] = [[0, 0, e], [0, -2, 1]], whose singular
+  // values are the square roots of the eigenvalues of [[e^2, e], [e, 5]]: sigma_min = 2 e / sqrt 5 to
+  // first order.  e = 1e-12: below the PBH threshold 1e-9 |[A, B]|_2 (~2.3e-9), rejected;
+  // e = 1e-6 is clearly controllable (the bound of the QR shortcut decides), solved.
+  MatrixXd A(2, 2), B(2, 1);
+  A << 1, 0, 0, -1;
+  B << 1e-12, 1;
+  const std::string msg = message_of([&] { control::solve_care(A, B, MatrixXd::Identity(2, 2), scalar(1.0)); });
+  EXPECT_NE(msg.find("not stabilizable"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("8.94"), std::string::npos) << msg;  // 2e-12 / sqrt 5 = 8.944e-13
+  B(0, 0) = 1e-6;
+  const auto s = control::solve_care(A, B, MatrixXd::Identity(2, 2), scalar(1.0));
+  EXPECT_TRUE(hurwitz(A - B * B.transpose() * s.X));
+  EXPECT_LT(s.relative_residual, 1e-10);
 }
 
 TEST(Dare, ScalarMatchesClosedForm) {
