@@ -19,6 +19,7 @@
 #include "control/feedback.h"
 #include "control/root_locus.h"
 #include "control/state_space.h"
+#include "tools/text_split.h"
 #include "tools/commands.h"
 #include "tools/flight_condition.h"
 #include "tools/plot.h"
@@ -34,20 +35,6 @@ std::string fmt(double x, int digits = 10) {
   return s.str();
 }
 
-std::vector<std::string> split(const std::string& s, char sep) {
-  std::vector<std::string> parts;
-  std::string cur;
-  for (char c : s) {
-    if (c == sep) {
-      parts.push_back(cur);
-      cur.clear();
-    } else {
-      cur += c;
-    }
-  }
-  parts.push_back(cur);
-  return parts;
-}
 
 /// A whole-string number, or throws naming the option and the part.
 double parse_number(const std::string& text, const std::string& option, const std::string& part) {

@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "aero/scenario_loader.h"
+#include "tools/text_split.h"
 #include "tools/commands.h"
 #include "tools/plot.h"
 #include "tools/upset_study.h"
@@ -24,20 +25,6 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
-std::vector<std::string> split(const std::string& s, char sep) {
-  std::vector<std::string> parts;
-  std::string cur;
-  for (char c : s) {
-    if (c == sep) {
-      parts.push_back(cur);
-      cur.clear();
-    } else {
-      cur += c;
-    }
-  }
-  parts.push_back(cur);
-  return parts;
-}
 
 bool valid_name(const std::string& n) {
   if (n.empty()) return false;

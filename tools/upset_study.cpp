@@ -1,3 +1,4 @@
+#include "tools/text_split.h"
 #include "tools/upset_study.h"
 
 #include <algorithm>
@@ -19,20 +20,6 @@ constexpr double kDeg = M_PI / 180.0;
 constexpr std::size_t kMaxCases = 10000;
 const char* const kFields[] = {"phi_deg", "theta_deg", "psi_deg", "p_deg_s", "q_deg_s", "r_deg_s"};
 
-std::vector<std::string> split(const std::string& s, char sep) {
-  std::vector<std::string> parts;
-  std::string cur;
-  for (char c : s) {
-    if (c == sep) {
-      parts.push_back(cur);
-      cur.clear();
-    } else {
-      cur += c;
-    }
-  }
-  parts.push_back(cur);
-  return parts;
-}
 
 double number(const std::string& text, const std::string& field, const char* part) {
   const char* begin = text.c_str();
