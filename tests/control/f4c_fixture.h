@@ -7,6 +7,7 @@
 #include "aero/linearize.h"
 #include "aero/perturbation_model.h"
 #include "aero/trim.h"
+#include "control/controller_factory.h"
 
 namespace test_f4c {
 
@@ -25,6 +26,16 @@ struct F4c {
 inline const F4c& f4c() {
   static const F4c f;
   return f;
+}
+
+/// The controller context of the trimmed F-4C for an engine step dt.
+inline control::ControllerContext context(double dt_s) {
+  control::ControllerContext cc;
+  cc.model = f4c().model.get();
+  cc.params = f4c().params;
+  cc.trim = f4c().trim.point;
+  cc.engine_dt_s = dt_s;
+  return cc;
 }
 
 }  // namespace test_f4c

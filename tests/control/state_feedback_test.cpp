@@ -15,6 +15,7 @@
 
 namespace {
 
+using test_f4c::context;
 using test_f4c::f4c;
 constexpr double kDeg = M_PI / 180.0;
 
@@ -28,15 +29,6 @@ aero::ControllerSpec longitudinal_lqr() {
   s.Q_diag = {{"u", 1e-3}, {"w", 1e-3}, {"q", 1.0}, {"theta", 10.0}};
   s.R_diag = {{"delta_e", 1.0}};
   return s;
-}
-
-control::ControllerContext context(double dt) {
-  control::ControllerContext cc;
-  cc.model = f4c().model.get();
-  cc.params = f4c().params;
-  cc.trim = f4c().trim.point;
-  cc.engine_dt_s = dt;
-  return cc;
 }
 
 // Closed form: u = xi - K (x - x_ref) on the listed inputs; psi differences wrap.

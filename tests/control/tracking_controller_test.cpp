@@ -15,6 +15,7 @@
 
 namespace {
 
+using test_f4c::context;
 using test_f4c::f4c;
 constexpr double kDeg = M_PI / 180.0;
 
@@ -31,15 +32,6 @@ aero::ControllerSpec attitude_tracker() {
               {"delta_r", 1.0 / std::pow(10 * kDeg, 2)}, {"thrust", 1.0 / 4e8}};
   s.reference = {{1.0, {{"phi", 10 * kDeg}}}, {20.0, {{"phi", 10 * kDeg}, {"theta", 1 * kDeg}}}};
   return s;
-}
-
-control::ControllerContext context(double dt) {
-  control::ControllerContext cc;
-  cc.model = f4c().model.get();
-  cc.params = f4c().params;
-  cc.trim = f4c().trim.point;
-  cc.engine_dt_s = dt;
-  return cc;
 }
 
 // Closed form of the schedule: zero before the first step, then the latest step's offsets.
