@@ -11,3 +11,6 @@ install(TARGETS aerobullet_control EXPORT aerobulletTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/aerobullet/control
   FILES_MATCHING PATTERN "*.h")
+
+# Attitude from images (OpenCV): its own target, aerobullet_vision.
+add_subdirectory(vision)

@@ -17,6 +17,7 @@ endfunction()
 
 aerobullet_test_suite(aero_tests aero aerobullet_aero yaml-cpp)
 aerobullet_test_suite(control_tests control aerobullet_control)
+aerobullet_test_suite(vision_tests vision aerobullet_vision)
 aerobullet_test_suite(plugin_tests plugin aerobullet_plugin)
 aerobullet_test_suite(tools_tests tools aerobullet_cli)
 target_compile_definitions(tools_tests PRIVATE AEROBULLET_BINARY="$<TARGET_FILE:aerobullet>")
