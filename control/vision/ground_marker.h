@@ -16,10 +16,9 @@ struct GroundMarker {
 
   /// Corners in N, in ArUco's order (top-left, top-right, bottom-right,
   /// bottom-left of the marker image): the marker image's "up" points along
-  /// the horizontal direction (cos yaw, sin yaw, 0) and its "right" along
-  /// (-sin yaw, cos yaw, 0) rotated a quarter turn clockwise seen from above,
-  /// i.e. east for yaw = 0. Seen from above (looking down +z_N) with north
-  /// up, the image reads normally.
+  /// the horizontal direction (cos yaw, sin yaw, 0) (north for yaw = 0) and
+  /// its "right" along (-sin yaw, cos yaw, 0) (east for yaw = 0): seen from
+  /// above with north up, a yaw-0 marker reads as its image.
   std::array<Eigen::Vector3d, 4> corners_N_m() const {
     const Eigen::Vector3d up(std::cos(yaw_rad), std::sin(yaw_rad), 0.0);
     const Eigen::Vector3d right(-std::sin(yaw_rad), std::cos(yaw_rad), 0.0);
