@@ -1,4 +1,5 @@
 #include "aero/six_dof.h"
+#include "aero/six_dof_wrench.h"
 
 #include <algorithm>
 #include <cmath>
@@ -75,21 +76,18 @@ inline Eigen::Vector3d mul(const Eigen::Matrix3d& A, double x, double y, double 
           A(2, 0) * x + A(2, 1) * y + A(2, 2) * z};
 }
 
-/// The right-hand side, shared by evaluate_six_dof (which keeps everything) and
-/// six_dof_derivative (whose unused outputs the compiler drops: always inlined).
-/// q_raw is the state's quaternion, not necessarily unit. Written in scalars so
-/// that the hot path keeps its values in registers: the rotation is formed once
-/// from the unit quaternion, the steady wind is rotated only when it is not zero,
-/// and divisions by the mass are products with the precomputed 1/m.
-[[gnu::always_inline]] inline void six_dof_core(const Eigen::Quaterniond& q_raw, const Eigen::Vector3d& v,
-                                                const Eigen::Vector3d& w, double altitude_m, const Controls& u,
-                                                const AeroModel& model, const RigidBodyConstants& k,
-                                                StateVector& x_dot, AeroInputs& in, AeroWrench& W, double& s,
-                                                Eigen::Vector3d& F_B, Eigen::Vector3d& M_B) {
+/// The wrench part of the right-hand side, shared by six_dof_core and
+/// six_dof_wrench: air data and model at the state, v_B' at s = 0 (a0, (2.20)),
+/// the implicit rate s and the total wrench F_B, M_B. R_NB is the attitude
+/// (from the unit quaternion in six_dof_core, from the caller in
+/// six_dof_wrench); windy / wind_B = R_NB^T wind_N as computed here.
+[[gnu::always_inline]] inline void six_dof_wrench_core(const Eigen::Matrix3d& R_NB, const Eigen::Vector3d& v,
+                                                       const Eigen::Vector3d& w, double altitude_m, const Controls& u,
+                                                       const AeroModel& model, const RigidBodyConstants& k,
+                                                       AeroInputs& in, AeroWrench& W, double& s, Eigen::Vector3d& F_B,
+                                                       Eigen::Vector3d& M_B, double& a0x, double& a0y, double& a0z) {
   const SixDofParams& p = k.params;
   const double inv_m = k.inv_mass_kg;
-  const Eigen::Quaterniond q = unit(q_raw);
-  const Eigen::Matrix3d R_NB = q.toRotationMatrix();
   const Eigen::Vector3d& wN = p.wind_N_m_s;
   Eigen::Vector3d wind_B = Eigen::Vector3d::Zero();  // R_NB^T wind_N
   const bool windy = wN.x() != 0.0 || wN.y() != 0.0 || wN.z() != 0.0;
@@ -103,9 +101,9 @@ inline Eigen::Vector3d mul(const Eigen::Matrix3d& A, double x, double y, double 
   const double vx = v.x(), vy = v.y(), vz = v.z(), p_ = w.x(), q_ = w.y(), r_ = w.z();
   const double g = p.g_m_s2;
   // v_B' at s = 0, (2.20): F/m + R_NB^T (0, 0, g) - w x v
-  const double a0x = W.F_B_N.x() * inv_m + g * R_NB(2, 0) - (q_ * vz - r_ * vy);
-  const double a0y = W.F_B_N.y() * inv_m + g * R_NB(2, 1) - (r_ * vx - p_ * vz);
-  const double a0z = W.F_B_N.z() * inv_m + g * R_NB(2, 2) - (p_ * vy - q_ * vx);
+  a0x = W.F_B_N.x() * inv_m + g * R_NB(2, 0) - (q_ * vz - r_ * vy);
+  a0y = W.F_B_N.y() * inv_m + g * R_NB(2, 1) - (r_ * vx - p_ * vz);
+  a0z = W.F_B_N.z() * inv_m + g * R_NB(2, 2) - (p_ * vy - q_ * vx);
   const Eigen::Vector3d& c = W.ds_dvrel;
   const Eigen::Vector3d& dF = W.dF_B_ds;
   const double denom = 1.0 - (c.x() * dF.x() + c.y() * dF.y() + c.z() * dF.z()) * inv_m;
@@ -115,7 +113,27 @@ inline Eigen::Vector3d mul(const Eigen::Matrix3d& A, double x, double y, double 
   s = (c.x() * a0x + c.y() * a0y + c.z() * a0z + cwx) / denom;
   F_B = W.F_B_N + dF * s;
   M_B = W.M_B_N_m + W.dM_B_ds * s;
+}
 
+/// The right-hand side, shared by evaluate_six_dof (which keeps everything) and
+/// six_dof_derivative (whose unused outputs the compiler drops: always inlined).
+/// q_raw is the state's quaternion, not necessarily unit. Written in scalars so
+/// that the hot path keeps its values in registers: the rotation is formed once
+/// from the unit quaternion, the steady wind is rotated only when it is not zero,
+/// and divisions by the mass are products with the precomputed 1/m.
+[[gnu::always_inline]] inline void six_dof_core(const Eigen::Quaterniond& q_raw, const Eigen::Vector3d& v,
+                                                const Eigen::Vector3d& w, double altitude_m, const Controls& u,
+                                                const AeroModel& model, const RigidBodyConstants& k,
+                                                StateVector& x_dot, AeroInputs& in, AeroWrench& W, double& s,
+                                                Eigen::Vector3d& F_B, Eigen::Vector3d& M_B) {
+  const double inv_m = k.inv_mass_kg;
+  const Eigen::Quaterniond q = unit(q_raw);
+  const Eigen::Matrix3d R_NB = q.toRotationMatrix();
+  double a0x, a0y, a0z;
+  six_dof_wrench_core(R_NB, v, w, altitude_m, u, model, k, in, W, s, F_B, M_B, a0x, a0y, a0z);
+
+  const double vx = v.x(), vy = v.y(), vz = v.z(), p_ = w.x(), q_ = w.y(), r_ = w.z();
+  const Eigen::Vector3d& dF = W.dF_B_ds;
   const double s_m = s * inv_m;
   // (2.21): w_B' = I^-1 (M - w x I w)
   const Eigen::Vector3d Iw = mul(k.I_B, p_, q_, r_);
@@ -156,6 +174,18 @@ SixDofEvaluation evaluate_six_dof(const RigidBodyState& x, const Controls& u, co
   six_dof_core(x.q_NB, x.v_B_m_s, x.w_B_rad_s, x.altitude_m(), u, model, k, ev.x_dot, ev.aero_inputs, ev.wrench,
                ev.s, ev.F_B_N, ev.M_B_N_m);
   return ev;
+}
+
+SixDofWrench six_dof_wrench(const Eigen::Vector3d& v_B_m_s, const Eigen::Vector3d& w_B_rad_s, double altitude_m,
+                            const Eigen::Matrix3d& R_NB, const Controls& u, const AeroModel& model,
+                            const RigidBodyConstants& k) {
+  AeroInputs in;
+  AeroWrench W;
+  double s = 0.0, a0x, a0y, a0z;
+  SixDofWrench out;
+  six_dof_wrench_core(R_NB, v_B_m_s, w_B_rad_s, altitude_m, u, model, k, in, W, s, out.F_B_N, out.M_B_N_m, a0x, a0y,
+                      a0z);
+  return out;
 }
 
 StateVector six_dof_derivative(const StateVector& x, const Controls& u, const AeroModel& model,

@@ -30,4 +30,9 @@ aero::StateVector AircraftChain::derivative(const aero::StateVector& x) const {
   return aero::six_dof_derivative(x, held_, *model_, k_);
 }
 
+aero::SixDofWrench AircraftChain::wrench(const Eigen::Vector3d& v_B_m_s, const Eigen::Vector3d& w_B_rad_s,
+                                         double altitude_m, const Eigen::Matrix3d& R_NB) const {
+  return aero::six_dof_wrench(v_B_m_s, w_B_rad_s, altitude_m, R_NB, held_, *model_, k_);
+}
+
 }  // namespace control

@@ -18,6 +18,7 @@
 #include "aero/aero_model.h"
 #include "aero/aircraft.h"
 #include "aero/six_dof.h"
+#include "aero/six_dof_wrench.h"
 
 namespace control {
 
@@ -40,6 +41,12 @@ class AircraftChain {
   /// 6-DOF evaluation at a state inside the current step.
   aero::SixDofEvaluation evaluate(const aero::RigidBodyState& s) const;
   aero::StateVector derivative(const aero::StateVector& x) const;
+  /// The wrench of evaluate() alone (F_B_N, M_B_N_m, implicit rate term
+  /// included) at a state given with its attitude as R_NB (3x3, orthonormal),
+  /// for an engine that integrates the motion itself (the Bullet plugin):
+  /// aero::six_dof_wrench with the held controls. Throws as evaluate().
+  aero::SixDofWrench wrench(const Eigen::Vector3d& v_B_m_s, const Eigen::Vector3d& w_B_rad_s, double altitude_m,
+                            const Eigen::Matrix3d& R_NB) const;
 
   const aero::RigidBodyConstants& constants() const { return k_; }
   const aero::AeroModel& model() const { return *model_; }
