@@ -57,6 +57,14 @@ bool finite(const aero::RigidBodyState& x) {
                    (x.w_B_rad_s * 0.0).sum();
   return z == z;
 }
+// R_NB is not tested itself: column i of R_UB (R_NB is a signed permutation
+// of its rows) enters v_B(i) = sum_j R_UB(j, i) v_U(j), and a non-finite entry
+// makes that sum non-finite whatever v_U is (inf * 0 = NaN, inf * v = +-inf,
+// NaN * v = NaN). So finite p, v_B, w_B imply a finite R_NB.
+bool finite(const BodyState& x) {
+  const double z = (x.p_N_m * 0.0).sum() + (x.v_B_m_s * 0.0).sum() + (x.w_B_rad_s * 0.0).sum();
+  return z == z;
+}
 bool finite(const Wrench& w) {
   const double z = (w.F_B_N * 0.0).sum() + (w.M_B_N_m * 0.0).sum();
   return z == z;
@@ -76,24 +84,17 @@ std::string vec(const Eigen::Vector3d& v) {
   return os.str();
 }
 
-// The state of a body: q_NB = (q_UN^-1 q_UP q_PB).normalized(), as
-// f.ned_orientation(q_UP, q_BP) but with one normalization (q_UP from Bullet's
-// basis is unit to rounding) and q_PB = q_BP^-1 precomputed (nullptr: q_BP = 1).
-// Velocities go to B with the body's basis R_UP (Bullet's own attitude, from
-// which q_UP is derived): v_B = R_UB^T v_U with R_UB = R_UP R_BP^T (R_BP
-// nullptr: identity), which is returned for the forces.
-aero::RigidBodyState read_state(const WorldFrame& f, const btRigidBody& b, const Eigen::Quaterniond* q_PB,
-                                const Eigen::Matrix3d* R_BP, Eigen::Matrix3d& R_UB) {
-  aero::RigidBodyState x;
+// The state of a body from its Bullet transform (p_U, R_UP) and velocities
+// (in U): R_UB = R_UP R_BP^T (R_BP nullptr: identity, Ixz = 0), returned for
+// the forces; R_NB = R_NU R_UB, column by column with the exact WorldFrame::
+// to_ned; v_B = R_UB^T v_U, w_B = R_UB^T w_U. No quaternion is formed.
+BodyState read_state(const WorldFrame& f, const btRigidBody& b, const Eigen::Matrix3d* R_BP, Eigen::Matrix3d& R_UB) {
+  BodyState x;
   const btTransform& T = b.getWorldTransform();
   x.p_N_m = f.position_to_ned(T.getOrigin());
-  btQuaternion q_UP;
-  T.getBasis().getRotation(q_UP);
-  Eigen::Quaterniond q_NB = f.ned_from_world(as_eigen(q_UP));
-  if (q_PB) q_NB = q_NB * *q_PB;
-  x.q_NB = q_NB.normalized();
   R_UB = basis_of(T.getBasis());  // R_UP
   if (R_BP) R_UB = (R_UB * R_BP->transpose()).eval();
+  for (int i = 0; i < 3; ++i) x.R_NB.col(i) = f.to_ned(btVector3(R_UB(0, i), R_UB(1, i), R_UB(2, i)));
   const btVector3& v = b.getLinearVelocity();
   const btVector3& w = b.getAngularVelocity();
   x.v_B_m_s = R_UB.transpose() * Eigen::Vector3d(v.x(), v.y(), v.z());
@@ -101,12 +102,11 @@ aero::RigidBodyState read_state(const WorldFrame& f, const btRigidBody& b, const
   return x;
 }
 
-aero::RigidBodyState read_state(const WorldFrame& f, const btRigidBody& b, const Eigen::Quaterniond& q_BP) {
+BodyState read_state(const WorldFrame& f, const btRigidBody& b, const Eigen::Quaterniond& q_BP) {
   const bool identity = q_BP.coeffs() == Eigen::Quaterniond::Identity().coeffs();
-  const Eigen::Quaterniond q_PB = q_BP.normalized().conjugate();
   const Eigen::Matrix3d R_BP = q_BP.normalized().toRotationMatrix();
   Eigen::Matrix3d R_UB;
-  return read_state(f, b, identity ? nullptr : &q_PB, identity ? nullptr : &R_BP, R_UB);
+  return read_state(f, b, identity ? nullptr : &R_BP, R_UB);
 }
 
 // Solid uniform box with principal moments I_P: I_x = m/3 (b^2 + c^2), cyclic.
@@ -184,8 +184,10 @@ int AeroWorld::add_aircraft(const aero::MassProperties& mass, const aero::RigidB
     shape = a.owned_shape.get();
   }
   const Eigen::Quaterniond q_NB = initial.q_NB.normalized();
-  a.owned_motion = std::make_unique<btDefaultMotionState>(frame_.world_transform(initial.p_N_m, q_NB, axes.q_BP));
+  const btTransform T_U = frame_.world_transform(initial.p_N_m, q_NB, axes.q_BP);
+  if (options.motion_state) a.owned_motion = std::make_unique<btDefaultMotionState>(T_U);
   btRigidBody::btRigidBodyConstructionInfo info(mass.mass_kg, a.owned_motion.get(), shape, bullet_local_inertia(axes));
+  info.m_startWorldTransform = T_U;  // used when there is no motion state
   a.owned_body = std::make_unique<btRigidBody>(info);
   a.body = a.owned_body.get();
   a.body->setLinearVelocity(frame_.body_to_world(initial.v_B_m_s, q_NB));
@@ -243,7 +245,6 @@ void AeroWorld::rebuild_hot() {
     h.body = a.body;
     h.provider = a.provider.get();
     h.id = id;
-    h.q_PB = a.q_BP.normalized().conjugate();
     h.principal_is_body = a.q_BP.coeffs() == Eigen::Quaterniond::Identity().coeffs();
     h.R_BP = a.q_BP.normalized().toRotationMatrix();
     hot_.push_back(h);
@@ -286,7 +287,7 @@ btRigidBody& AeroWorld::body(int id) const { return *get(id).body; }
 const Eigen::Quaterniond& AeroWorld::q_BP(int id) const { return get(id).q_BP; }
 aero::RigidBodyState AeroWorld::state(int id) const {
   const Aircraft& a = get(id);
-  return read_state(frame_, *a.body, a.q_BP);
+  return read_state(frame_, *a.body, a.q_BP).rigid_body_state();
 }
 
 void AeroWorld::fail(const std::string& reason, int id, int other) {
@@ -350,51 +351,50 @@ void AeroWorld::on_pre_tick(btScalar dt) noexcept {
   } catch (...) {  // std::bad_alloc from a message: keep Bullet clean
     fail("AeroWorld: exception while checking contacts", -1);
   }
-  // Pass 1: states and wrenches (a failure in any aircraft zeroes all wrenches of this substep).
-  for (Hot& a : hot_) {
-    const int id = a.id;
-    a.wrench = Wrench{};
-    a.R_valid = false;
-    if (!status_.ok || !a.body->isInWorld()) continue;
-    try {
-      const aero::RigidBodyState x =
-          read_state(frame_, *a.body, a.principal_is_body ? nullptr : &a.q_PB,
-                     a.principal_is_body ? nullptr : &a.R_BP, a.R_UB);
-      if (!finite(x)) {
-        fail("aircraft " + std::to_string(id) + ": non-finite state from Bullet: p_N = " + vec(x.p_N_m) +
-                 " m, v_B = " + vec(x.v_B_m_s) + " m/s, w_B = " + vec(x.w_B_rad_s) + " rad/s",
-             id);
-        continue;
-      }
-      a.R_valid = true;
-      const Wrench w = a.provider->wrench_B(t_s_, dt, x);
-      if (!finite(w))
-        fail("aircraft " + std::to_string(id) + ": wrench provider returned a non-finite wrench F_B = " +
-                 vec(w.F_B_N) + " N, M_B = " + vec(w.M_B_N_m) + " N m",
-             id);
-      else
-        a.wrench = w;
-    } catch (const std::exception& e) {
-      fail("aircraft " + std::to_string(id) + ": wrench provider threw: " + e.what(), id);
-    } catch (...) {
-      fail("aircraft " + std::to_string(id) + ": wrench provider threw a non-std exception", id);
-    }
-  }
-  // Pass 2: net force of this substep = gravity + wrench, whatever was accumulated before.
-  // The attitude is the one pass 1 read (the body has not moved since), unless pass 1 skipped it.
+  // One pass over the aircraft: net force of this substep = gravity + wrench,
+  // whatever was accumulated before. A failure in any aircraft zeroes the
+  // wrenches of ALL aircraft in this substep: the ones already done are reset
+  // to gravity only (rare path), the later ones get gravity only (!status_.ok).
+  const bool ok_before = status_.ok;
   for (Hot& a : hot_) {
     btRigidBody& b = *a.body;
     if (!b.isInWorld()) continue;
     b.clearForces();
     b.applyGravity();
     if (!status_.ok) continue;
-    if (!a.R_valid) {
-      a.R_UB = basis_of(b.getWorldTransform().getBasis());
-      if (!a.principal_is_body) a.R_UB = (a.R_UB * a.R_BP.transpose()).eval();
+    const int id = a.id;
+    try {
+      Eigen::Matrix3d R_UB;
+      const BodyState x = read_state(frame_, b, a.principal_is_body ? nullptr : &a.R_BP, R_UB);
+      if (!finite(x)) {
+        fail("aircraft " + std::to_string(id) + ": non-finite state from Bullet: p_N = " + vec(x.p_N_m) +
+                 " m, v_B = " + vec(x.v_B_m_s) + " m/s, w_B = " + vec(x.w_B_rad_s) + " rad/s",
+             id);
+        continue;
+      }
+      const Wrench w = a.provider->wrench_B(t_s_, dt, x);
+      if (!finite(w)) {
+        fail("aircraft " + std::to_string(id) + ": wrench provider returned a non-finite wrench F_B = " +
+                 vec(w.F_B_N) + " N, M_B = " + vec(w.M_B_N_m) + " N m",
+             id);
+        continue;
+      }
+      const Eigen::Vector3d F_U = R_UB * w.F_B_N, M_U = R_UB * w.M_B_N_m;
+      b.applyCentralForce(btVector3(F_U.x(), F_U.y(), F_U.z()));
+      b.applyTorque(btVector3(M_U.x(), M_U.y(), M_U.z()));
+    } catch (const std::exception& e) {
+      fail("aircraft " + std::to_string(id) + ": wrench provider threw: " + e.what(), id);
+    } catch (...) {
+      fail("aircraft " + std::to_string(id) + ": wrench provider threw a non-std exception", id);
     }
-    const Eigen::Vector3d F_U = a.R_UB * a.wrench.F_B_N, M_U = a.R_UB * a.wrench.M_B_N_m;
-    b.applyCentralForce(btVector3(F_U.x(), F_U.y(), F_U.z()));
-    b.applyTorque(btVector3(M_U.x(), M_U.y(), M_U.z()));
+  }
+  if (ok_before && !status_.ok) {
+    for (Hot& a : hot_) {
+      btRigidBody& b = *a.body;
+      if (!b.isInWorld()) continue;
+      b.clearForces();
+      b.applyGravity();
+    }
   }
   // Time as t_base + k dt over each run of equal substeps: one rounding, so
   // 120 substeps of 1/240 s give exactly 0.5 s (a running sum gives 0.49999...).

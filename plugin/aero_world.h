@@ -104,6 +104,12 @@ struct AircraftOptions {
   /// inertia, a^2 = 3 (I_yP + I_zP - I_xP) / (2 m) and cyclic (each half
   /// extent at least 1 % of the largest).
   Eigen::Vector3d box_half_extents_P_m = Eigen::Vector3d::Zero();
+  /// add_aircraft only. true: the body gets a btDefaultMotionState (Bullet
+  /// then writes an interpolated transform to it after every stepSimulation
+  /// call, for rendering). false: no motion state, which saves Bullet that
+  /// work per body and call (plugin/world_settings.h); the body's transform
+  /// and state(id) are the same either way.
+  bool motion_state = true;
 };
 
 /// Why a run must stop. ok == true until the first failure; later failures do
@@ -205,11 +211,7 @@ class AeroWorld {
     WrenchProvider* provider = nullptr;  // owned by the Aircraft's shared_ptr
     int id = -1;
     bool principal_is_body = true;       // q_BP == identity (Ixz = 0): R_BP = I, skipped
-    Eigen::Quaterniond q_PB = Eigen::Quaterniond::Identity();  // q_BP.normalized().conjugate()
     Eigen::Matrix3d R_BP = Eigen::Matrix3d::Identity();
-    Eigen::Matrix3d R_UB = Eigen::Matrix3d::Identity();  // this substep's attitude (pass 1 -> pass 2)
-    bool R_valid = false;                                // R_UB read in this substep's pass 1
-    Wrench wrench;                                       // this substep's
   };
 
   static void pre_tick(btDynamicsWorld* world, btScalar dt);

@@ -3,11 +3,12 @@
 // substep: the aerodynamic + thrust wrench on one aircraft.
 //
 // The lead's engines implement it with the shared per-step chain (actuators,
-// wind, aero model; design.md "One step, as the data flows"); tests implement
-// it with closed-form forces.
+// wind, aero model; design.md "One step, as the data flows"): ChainProvider in
+// plugin/chain_provider.h; tests implement it with closed-form forces.
 #include "aero/six_dof.h"
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 namespace plugin {
 
@@ -15,6 +16,36 @@ namespace plugin {
 struct Wrench {
   Eigen::Vector3d F_B_N = Eigen::Vector3d::Zero();    ///< aero + thrust force, N, B axes (no gravity: AeroWorld adds it)
   Eigen::Vector3d M_B_N_m = Eigen::Vector3d::Zero();  ///< moment about the centre of mass, N m, B axes
+};
+
+/// An aircraft's state as AeroWorld reads it from Bullet for a provider: the
+/// content of aero::RigidBodyState, with the attitude as the rotation matrix
+/// R_NB instead of the quaternion q_NB. Bullet keeps a body's attitude as a
+/// basis matrix (R_UP), so R_NB = R_NU R_UP R_PB costs only an exact
+/// permutation (plugin/world_frame.h) and, for Ixz != 0, one matrix product;
+/// q_NB costs a matrix-to-quaternion conversion (a square root and a division)
+/// that most providers never need: q_NB() forms it on request.
+struct BodyState {
+  Eigen::Vector3d p_N_m = Eigen::Vector3d::Zero();      ///< CG position, N axes, m
+  Eigen::Matrix3d R_NB = Eigen::Matrix3d::Identity();   ///< attitude (3x3): v_N = R_NB v_B; orthonormal to rounding
+  Eigen::Vector3d v_B_m_s = Eigen::Vector3d::Zero();    ///< CG velocity relative to N, B axes, m/s
+  Eigen::Vector3d w_B_rad_s = Eigen::Vector3d::Zero();  ///< body rates (p, q, r), rad/s
+
+  double altitude_m() const { return -p_N_m.z(); }
+  /// The unit quaternion of R_NB (Eigen's Shepperd-type conversion,
+  /// Quaternion(const Matrix3&), then normalized; its sign is not
+  /// canonicalized). Precondition: R_NB orthonormal (as AeroWorld hands it over).
+  Eigen::Quaterniond q_NB() const { return Eigen::Quaterniond(R_NB).normalized(); }
+  /// The same state as aero::RigidBodyState (q_NB = q_NB()), for code written
+  /// for the native engine (control::AircraftChain's command sources).
+  aero::RigidBodyState rigid_body_state() const {
+    aero::RigidBodyState x;
+    x.p_N_m = p_N_m;
+    x.q_NB = q_NB();
+    x.v_B_m_s = v_B_m_s;
+    x.w_B_rad_s = w_B_rad_s;
+    return x;
+  }
 };
 
 class WrenchProvider {
@@ -29,12 +60,13 @@ class WrenchProvider {
   ///   dt_s:  the substep's length (Bullet's fixedTimeStep, or timeStep when
   ///          maxSubSteps == 0), s. The wrench is held constant over it.
   ///   state: the aircraft at t_s, read from Bullet and converted to N / B
-  ///          (p_N = CG position, q_NB, v_B = CG velocity, w_B).
+  ///          (p_N = CG position, R_NB, v_B = CG velocity, w_B; state.q_NB()
+  ///          or state.rigid_body_state() when a quaternion is needed).
   /// Returns the wrench to hold over [t_s, t_s + dt_s]. It may throw, or
   /// return non-finite values: AeroWorld catches that, records a RunStatus and
   /// stops applying wrenches (it never lets an exception through Bullet).
   /// Must not add or remove aircraft or bodies of the world.
-  virtual Wrench wrench_B(double t_s, double dt_s, const aero::RigidBodyState& state) = 0;
+  virtual Wrench wrench_B(double t_s, double dt_s, const BodyState& state) = 0;
 };
 
 }  // namespace plugin

@@ -65,22 +65,22 @@ aero::RigidBodyState at(const Eigen::Vector3d& p_N, const aero::EulerAngles& e =
 }
 
 struct Zero : WrenchProvider {
-  Wrench wrench_B(double, double, const aero::RigidBodyState&) override { return {}; }
+  Wrench wrench_B(double, double, const plugin::BodyState&) override { return {}; }
 };
 
 struct Constant : WrenchProvider {
   Wrench w;
   explicit Constant(const Eigen::Vector3d& F_B) { w.F_B_N = F_B; }
-  Wrench wrench_B(double, double, const aero::RigidBodyState&) override { return w; }
+  Wrench wrench_B(double, double, const plugin::BodyState&) override { return w; }
 };
 
 // F_N = -k p_N, handed over in B: depends on the state read in each substep.
 struct Spring : WrenchProvider {
   double k;
   explicit Spring(double k_N_m) : k(k_N_m) {}
-  Wrench wrench_B(double, double, const aero::RigidBodyState& x) override {
+  Wrench wrench_B(double, double, const plugin::BodyState& x) override {
     Wrench w;
-    w.F_B_N = x.q_NB.conjugate() * (-k * x.p_N_m);
+    w.F_B_N = x.R_NB.transpose() * (-k * x.p_N_m);
     return w;
   }
 };
@@ -88,8 +88,8 @@ struct Spring : WrenchProvider {
 struct Recorder : WrenchProvider {
   struct Call { double t, dt; aero::RigidBodyState x; };
   std::vector<Call> calls;
-  Wrench wrench_B(double t, double dt, const aero::RigidBodyState& x) override {
-    calls.push_back({t, dt, x});
+  Wrench wrench_B(double t, double dt, const plugin::BodyState& x) override {
+    calls.push_back({t, dt, x.rigid_body_state()});
     return {};
   }
 };
@@ -98,7 +98,7 @@ struct ThrowsAfter : WrenchProvider {
   double t_throw;
   int calls = 0;
   explicit ThrowsAfter(double t) : t_throw(t) {}
-  Wrench wrench_B(double t, double, const aero::RigidBodyState&) override {
+  Wrench wrench_B(double t, double, const plugin::BodyState&) override {
     ++calls;
     if (t >= t_throw) throw std::runtime_error("stall below the model's validity");
     Wrench w;
@@ -479,7 +479,7 @@ TEST(AeroWorld, ProviderThrowingSetsStatusAndBulletKeepsRunning) {
 
 TEST(AeroWorld, NonFiniteWrenchAndStateSetStatus) {
   struct NaNWrench : WrenchProvider {
-    Wrench wrench_B(double, double, const aero::RigidBodyState&) override {
+    Wrench wrench_B(double, double, const plugin::BodyState&) override {
       Wrench w;
       w.M_B_N_m.y() = std::numeric_limits<double>::quiet_NaN();
       return w;
