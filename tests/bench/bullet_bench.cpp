@@ -28,6 +28,10 @@
 //                                constant trim command) and returns the wrench of
 //                                chain.evaluate(state): the full per-substep
 //                                actuator + air data + aero path.
+//   *AircraftSettings/N:         the same three with plugin/world_settings.h on both
+//                                sides (dbvt velocity prediction 1, no continuous
+//                                AABBs, no motion states): the ratios with
+//                                identical Bullet settings.
 // Counters: per_body_tick = time per tick / N; x_realtime = simulated seconds
 // per second = (1/240 s) / (time per tick). Both counters are rates over the
 // benchmark's CPU time of the (single) benchmark thread, so on a loaded machine
@@ -54,8 +58,10 @@
 #include "aero/trim.h"
 #include "control/aircraft_chain.h"
 #include "plugin/aero_world.h"
+#include "plugin/chain_provider.h"
 #include "plugin/principal_axes.h"
 #include "plugin/world_frame.h"
+#include "plugin/world_settings.h"
 
 namespace {
 
@@ -123,6 +129,11 @@ struct Bullet {
   btSequentialImpulseConstraintSolver solver;
   btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
   plugin::WorldFrame frame{plugin::UpAxis::Z};
+  /// aircraft_settings: plugin::apply_aircraft_world_settings (dbvt velocity
+  /// prediction 1, no continuous AABBs) here, and bodies without a motion state.
+  explicit Bullet(bool aircraft_settings) {
+    if (aircraft_settings) plugin::apply_aircraft_world_settings(world);
+  }
 };
 
 // Puts a body (local frame P) at state x, velocities included.
@@ -169,11 +180,11 @@ void run_ticks(benchmark::State& st, btDiscreteDynamicsWorld& world, const btRig
 
 // ---- (a) plain Bullet -------------------------------------------------------
 
-void BM_BulletPlain(benchmark::State& st) {
+void run_plain(benchmark::State& st, bool aircraft_settings) {
   const Navion& nav = navion();
   const int n = static_cast<int>(st.range(0));
   const std::vector<aero::RigidBodyState> x0 = grid_states(n);
-  Bullet b;
+  Bullet b(aircraft_settings);
   b.world.setGravity(b.frame.gravity_world(nav.params.g_m_s2));
   const btVector3 inertia = plugin::bullet_local_inertia(nav.axes);
   const btVector3 half = box_half_extents(nav.ac.mass.mass_kg, nav.axes.I_P_kg_m2);
@@ -183,10 +194,13 @@ void BM_BulletPlain(benchmark::State& st) {
   std::vector<std::unique_ptr<btRigidBody>> bodies;
   for (int i = 0; i < n; ++i) {
     shapes.push_back(std::make_unique<btBoxShape>(half));
-    motions.push_back(std::make_unique<btDefaultMotionState>(
-        b.frame.world_transform(x0[static_cast<size_t>(i)].p_N_m, x0[static_cast<size_t>(i)].q_NB, nav.axes.q_BP)));
-    btRigidBody::btRigidBodyConstructionInfo info(nav.ac.mass.mass_kg, motions.back().get(), shapes.back().get(),
-                                                  inertia);
+    const btTransform T =
+        b.frame.world_transform(x0[static_cast<size_t>(i)].p_N_m, x0[static_cast<size_t>(i)].q_NB, nav.axes.q_BP);
+    if (!aircraft_settings) motions.push_back(std::make_unique<btDefaultMotionState>(T));
+    btRigidBody::btRigidBodyConstructionInfo info(nav.ac.mass.mass_kg,
+                                                  aircraft_settings ? nullptr : motions.back().get(),
+                                                  shapes.back().get(), inertia);
+    info.m_startWorldTransform = T;
     bodies.push_back(std::make_unique<btRigidBody>(info));
     btRigidBody& body = *bodies.back();
     set_state(body, b.frame, x0[static_cast<size_t>(i)], nav.axes.q_BP);
@@ -201,31 +215,32 @@ void BM_BulletPlain(benchmark::State& st) {
   for (auto& body : bodies) b.world.removeRigidBody(body.get());
 }
 
+void BM_BulletPlain(benchmark::State& st) { run_plain(st, false); }
+void BM_BulletPlainAircraftSettings(benchmark::State& st) { run_plain(st, true); }
+
 // ---- (b) Bullet + plugin ------------------------------------------------------
 
 struct ZeroWrench final : plugin::WrenchProvider {
-  plugin::Wrench wrench_B(double, double, const aero::RigidBodyState&) override { return {}; }
+  plugin::Wrench wrench_B(double, double, const plugin::BodyState&) override { return {}; }
 };
 
-// The full per-substep path: actuators and gust sampling (begin_step), then the
-// 6-DOF evaluation (air data, aero model, implicit alpha_dot term) at the state.
+// The full per-substep path, as plugin::ChainProvider (which holds a reference
+// to a chain; this one owns it): actuators and gust sampling (begin_step, with
+// the state's quaternion for the command source), then the wrench (air data,
+// aero model, implicit alpha_dot term) at the state with Bullet's R_NB.
 class ChainWrench final : public plugin::WrenchProvider {
  public:
-  explicit ChainWrench(control::AircraftChain chain) : chain_(std::move(chain)) {}
-  plugin::Wrench wrench_B(double t_s, double dt_s, const aero::RigidBodyState& x) override {
-    chain_.begin_step(t_s, dt_s, x);
-    const aero::SixDofEvaluation e = chain_.evaluate(x);
-    plugin::Wrench w;
-    w.F_B_N = e.F_B_N;
-    w.M_B_N_m = e.M_B_N_m;
-    return w;
+  explicit ChainWrench(control::AircraftChain chain) : chain_(std::move(chain)), provider_(chain_) {}
+  plugin::Wrench wrench_B(double t_s, double dt_s, const plugin::BodyState& x) override {
+    return provider_.wrench_B(t_s, dt_s, x);
   }
 
  private:
   control::AircraftChain chain_;
+  plugin::ChainProvider provider_;
 };
 
-void run_plugin(benchmark::State& st, bool with_aero) {
+void run_plugin(benchmark::State& st, bool with_aero, bool aircraft_settings) {
   const Navion& nav = navion();
   if (!nav.trim.converged) {
     st.SkipWithError(("Navion trim did not converge: " + nav.trim.message).c_str());
@@ -233,8 +248,10 @@ void run_plugin(benchmark::State& st, bool with_aero) {
   }
   const int n = static_cast<int>(st.range(0));
   const std::vector<aero::RigidBodyState> x0 = grid_states(n);
-  Bullet b;
+  Bullet b(aircraft_settings);
   plugin::AeroWorld aw(b.world, b.frame.up_axis(), nav.params.g_m_s2);
+  plugin::AircraftOptions options;
+  options.motion_state = !aircraft_settings;
   std::vector<int> ids;
   for (int i = 0; i < n; ++i) {
     std::shared_ptr<plugin::WrenchProvider> p;
@@ -242,7 +259,7 @@ void run_plugin(benchmark::State& st, bool with_aero) {
       p = std::make_shared<ChainWrench>(nav.make_chain());
     else
       p = std::make_shared<ZeroWrench>();
-    ids.push_back(aw.add_aircraft(nav.ac.mass, x0[static_cast<size_t>(i)], std::move(p)));
+    ids.push_back(aw.add_aircraft(nav.ac.mass, x0[static_cast<size_t>(i)], std::move(p), options));
   }
   auto reset = [&] {
     for (int i = 0; i < n; ++i)
@@ -265,8 +282,10 @@ void run_plugin(benchmark::State& st, bool with_aero) {
   }
 }
 
-void BM_BulletPluginWrenchOnly(benchmark::State& st) { run_plugin(st, false); }
-void BM_BulletWithPlugin(benchmark::State& st) { run_plugin(st, true); }
+void BM_BulletPluginWrenchOnly(benchmark::State& st) { run_plugin(st, false, false); }
+void BM_BulletWithPlugin(benchmark::State& st) { run_plugin(st, true, false); }
+void BM_BulletPluginWrenchOnlyAircraftSettings(benchmark::State& st) { run_plugin(st, false, true); }
+void BM_BulletWithPluginAircraftSettings(benchmark::State& st) { run_plugin(st, true, true); }
 
 // Registered N by N (plain, glue only, full) so that the three cases a ratio
 // compares run back to back.
@@ -277,6 +296,14 @@ void BM_BulletWithPlugin(benchmark::State& st) { run_plugin(st, true); }
     benchmark::RegisterBenchmark("BM_BulletPluginWrenchOnly", BM_BulletPluginWrenchOnly)
         ->Arg(n)->Unit(benchmark::kMicrosecond)->MinTime(kMinTime_s);
     benchmark::RegisterBenchmark("BM_BulletWithPlugin", BM_BulletWithPlugin)
+        ->Arg(n)->Unit(benchmark::kMicrosecond)->MinTime(kMinTime_s);
+  }
+  for (int n : {100, 1000}) {  // the same three with plugin/world_settings.h on both sides
+    benchmark::RegisterBenchmark("BM_BulletPlainAircraftSettings", BM_BulletPlainAircraftSettings)
+        ->Arg(n)->Unit(benchmark::kMicrosecond)->MinTime(kMinTime_s);
+    benchmark::RegisterBenchmark("BM_BulletPluginWrenchOnlyAircraftSettings", BM_BulletPluginWrenchOnlyAircraftSettings)
+        ->Arg(n)->Unit(benchmark::kMicrosecond)->MinTime(kMinTime_s);
+    benchmark::RegisterBenchmark("BM_BulletWithPluginAircraftSettings", BM_BulletWithPluginAircraftSettings)
         ->Arg(n)->Unit(benchmark::kMicrosecond)->MinTime(kMinTime_s);
   }
   return true;
