@@ -28,8 +28,8 @@ struct SixDofWrench {
 /// The wrench of evaluate_six_dof at the state (v_B_m_s, w_B_rad_s, altitude_m,
 /// attitude R_NB: 3x3, v_N = R_NB v_B), the controls u and the constants k
 /// (mass, gravity, steady wind, gust). Bit for bit evaluate_six_dof(x, u, model,
-/// k).F_B_N / .M_B_N_m when R_NB is the matrix of x.q_NB / |x.q_NB| formed by
-/// Eigen's toRotationMatrix (the same operations in the same order); for
+/// k).F_B_N / .M_B_N_m when R_NB is Eigen's toRotationMatrix of x.q_NB times
+/// 1 / sqrt(|x.q_NB|^2) (the same operations in the same order); for
 /// another orthonormal R_NB of the same attitude it differs at rounding level.
 /// Preconditions: R_NB orthonormal (not checked; only its last row and, with a
 /// non-zero wind, R_NB^T wind_N are used). Throws as evaluate_six_dof:
