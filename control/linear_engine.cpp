@@ -36,6 +36,7 @@ FlightLog run_linear(const std::string& name, AircraftChain& chain, const aero::
                                 std::to_string(trim.state.w_B_rad_s.norm()) + " rad/s)");
   }
   FlightLog log{name, "linear", {}, {}};
+  log.samples.reserve(static_cast<size_t>(o.steps / std::max(o.log_every, 1) + 2));  // as run_native: no 2x growth
   const aero::LinearModel lin = aero::linearize(chain.model(), chain.constants(), trim);
   Eigen::MatrixXd BG(12, 7);
   BG << lin.B, gust_jacobian(chain, trim);

@@ -31,6 +31,10 @@ bool begin_engine_step(FlightLog& log, AircraftChain& chain, const RunOptions& o
                        const aero::RigidBodyState& s) {
   const double t = static_cast<double>(k) * o.dt_s;
   if (o.progress && k % std::max(o.progress_every, 1L) == 0) o.progress(t);
+  if (o.stop_requested && o.stop_requested()) {
+    log.status = {false, log.name + ": " + kInterruptedReason, t};
+    return false;
+  }
   const std::string bad = check_state(s, o.ground_altitude_m);
   if (!bad.empty()) {
     log.status = {false, log.name + ": " + bad, t};

@@ -24,7 +24,13 @@ struct RunOptions {
   /// Called every progress_every steps with the simulated time (for progress on stderr).
   std::function<void(double t_s)> progress;
   long progress_every = 10000;
+  /// Polled at the start of every step; returning true stops the run there with
+  /// status "interrupted" and the log up to that moment (a Ctrl-C in the CLI).
+  std::function<bool()> stop_requested;
 };
+
+/// The status reason of a run stopped by RunOptions::stop_requested.
+inline constexpr const char* kInterruptedReason = "interrupted (stop requested)";
 
 struct NativeOptions : RunOptions {
   NativeIntegrator integrator = NativeIntegrator::Rk4;
@@ -39,7 +45,7 @@ FlightLog run_native(const std::string& name, AircraftChain& chain, const aero::
 std::string check_state(const aero::RigidBodyState& s, double ground_altitude_m);
 
 /// The start of step k of an engine's loop, shared by the engines: progress,
-/// guards, chain.begin_step and the log sample. Returns false when the run must
+/// stop request, guards, chain.begin_step and the log sample. Returns false when the run must
 /// stop (status set, or k is the last sample). May throw what begin_step throws.
 bool begin_engine_step(FlightLog& log, AircraftChain& chain, const RunOptions& o, long k,
                        const aero::RigidBodyState& s);

@@ -33,6 +33,7 @@ std::vector<control::FlightLog> run_bullet(const std::vector<BulletBody>& bodies
       ids.push_back(aw.add_aircraft(b.chain->constants().params.mass, b.initial,
                                     std::make_shared<ChainProvider>(*b.chain), ao));
       logs.push_back({b.name, "bullet", {}, {}});
+      logs.back().samples.reserve(static_cast<size_t>(o.steps / std::max(o.log_every, 1) + 2));  // no 2x growth
     }
     const double h = o.dt_s / o.substeps;
     const int every = std::max(o.log_every, 1);
@@ -40,6 +41,10 @@ std::vector<control::FlightLog> run_bullet(const std::vector<BulletBody>& bodies
     for (long k = 0; k <= o.steps && status.ok; ++k) {
       const double t = static_cast<double>(k) * o.dt_s;
       if (o.progress && k % std::max(o.progress_every, 1L) == 0) o.progress(t);
+      if (o.stop_requested && o.stop_requested()) {
+        status = {false, std::string(control::kInterruptedReason), t};
+        break;
+      }
       std::vector<aero::RigidBodyState> before;
       for (size_t i = 0; i < bodies.size(); ++i) {
         before.push_back(aw.state(ids[i]));

@@ -143,6 +143,7 @@ std::vector<control::FlightLog> run_prepared(PreparedRun& run) {
       BulletOptions o;
       o.log_every = run.log_every;
       o.progress = run.progress;
+      o.stop_requested = run.stop_requested;
       o.dt_s = st.dt_s;
       o.steps = st.steps;
       o.substeps = st.substeps;
@@ -160,6 +161,7 @@ std::vector<control::FlightLog> run_prepared(PreparedRun& run) {
       control::NativeOptions o;
       o.log_every = run.log_every;
       o.progress = run.progress;
+      o.stop_requested = run.stop_requested;
       o.dt_s = st.dt_s;
       o.steps = st.steps;
       o.ground_altitude_m = ground;
@@ -174,6 +176,7 @@ std::vector<control::FlightLog> run_prepared(PreparedRun& run) {
       control::RunOptions o;
       o.log_every = run.log_every;
       o.progress = run.progress;
+      o.stop_requested = run.stop_requested;
       o.dt_s = st.dt_s;
       o.steps = st.steps;
       o.ground_altitude_m = ground;

@@ -37,6 +37,8 @@ struct PreparedRun {
   aero::SimulationSettings settings;  ///< with the overrides applied
   int log_every = 1;
   std::function<void(double t_s)> progress;  ///< optional, called every 10000 steps
+  /// Optional, polled every step: true stops the run (status "interrupted", the log kept).
+  std::function<bool()> stop_requested;
   std::vector<PreparedBody> bodies;
 };
 
