@@ -5,6 +5,7 @@
 #include <string>
 
 #include "tools/commands.h"
+#include "tools/interrupt.h"
 
 namespace tools {
 
@@ -38,8 +39,18 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
     if (!app.got_subcommand(name)) continue;
     try {
       run(out);
+      // A signal during a command with no loop to stop (trim, modes, ...): it
+      // finished and wrote what it writes, whole; the status still says so.
+      throw_if_interrupted("the command had finished, its outputs are complete");
       return 0;
+    } catch (const Interrupted& e) {
+      err << "aerobullet " << name << ": " << e.what() << "\n";
+      return 128 + e.signal_number();
     } catch (const std::exception& e) {
+      if (interrupt_requested()) {  // a failure the signal caused (e.g. gnuplot killed by the same Ctrl-C)
+        err << "aerobullet " << name << ": " << Interrupted(interrupt_signal(), e.what()).what() << "\n";
+        return 128 + interrupt_signal();
+      }
       err << "aerobullet " << name << ": " << e.what() << "\n";
       return 1;
     }

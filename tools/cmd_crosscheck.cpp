@@ -23,6 +23,11 @@ Command add_crosscheck_command(CLI::App& app) {
   sub->add_option("--plot", o->plot, "PNG of the largest error against the step (log-log)");
   return [o](std::ostream& out) {
     const aero::Scenario sc = aero::load_scenario(o->scenario);
+    if (!o->plot.empty()) {
+      std::vector<std::string> inputs = {o->scenario};
+      for (const auto& a : sc.aircraft) inputs.push_back(a.resolved_file);
+      check_outputs_spare_inputs({o->plot}, inputs);
+    }
     const CrosscheckResult r = crosscheck(sc, parse_dt_list(o->dt_list), o->linear);
     if (o->json) {
       out << crosscheck_json(r).dump(2) << "\n";

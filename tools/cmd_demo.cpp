@@ -9,6 +9,7 @@
 #include "tools/crosscheck.h"
 #include "tools/crosscheck_report.h"
 #include "tools/flight_csv.h"
+#include "tools/interruptible_run.h"
 #include "tools/plot.h"
 
 #ifndef AEROBULLET_SOURCE_DIR
@@ -16,6 +17,10 @@
 #endif
 
 namespace tools {
+namespace {
+// Each file of the demo is written whole; those written before the stop stay.
+constexpr const char* kStopped = "demo stopped; the files listed so far are complete, the rest not written";
+}  // namespace
 
 Command add_demo_command(CLI::App& app) {
   auto* sub = app.add_subcommand("demo", "the main demo: an F-4C elevator pulse and recovery on Bullet and the "
@@ -35,6 +40,25 @@ Command add_demo_command(CLI::App& app) {
     const aero::Scenario sc = aero::load_scenario(o->scenario);
     std::filesystem::create_directories(o->out_dir);
     const std::filesystem::path dir(o->out_dir);
+    {  // the outputs have fixed names in the folder: none may be an input
+      const aero::Scenario sas = aero::load_scenario(o->sas_scenario);
+      std::vector<std::string> inputs = {o->scenario, o->sas_scenario};
+      for (const auto* s : {&sc, &sas}) {
+        for (const auto& a : s->aircraft) inputs.push_back(a.resolved_file);
+      }
+      std::vector<std::string> outputs;
+      std::vector<std::string> bodies;
+      for (const auto& a : sc.aircraft) bodies.push_back(a.name);
+      for (const auto& r : sc.rigid_bodies) bodies.push_back(r.name);
+      for (const std::string& b : bodies) {
+        for (const char* e : {"_bullet.csv", "_native.csv"}) outputs.push_back((dir / (b + e)).string());
+      }
+      for (const char* f : {"responses.png", "crosscheck.json", "crosscheck.png", "sas.png"}) {
+        outputs.push_back((dir / f).string());
+      }
+      for (const char* e : {"_open_loop.csv", "_closed_loop.csv"}) outputs.push_back((dir / (sas.name + e)).string());
+      check_outputs_spare_inputs(outputs, inputs);
+    }
     // Both engines with the chain stepped at Bullet's substep, so they see the same inputs.
     plugin::RunOverrides common;
     common.dt_s = sc.simulation.dt_s / sc.simulation.substeps;
@@ -46,7 +70,7 @@ Command add_demo_command(CLI::App& app) {
       plugin::RunOverrides ov = common;
       ov.engine = engine;
       ov.integrator = aero::IntegratorKind::Rk4;
-      control::FlightLog log = plugin::run_scenario(one, ov).front();
+      control::FlightLog log = run_scenario_interruptible(one, ov, kStopped).front();
       const std::string csv = (dir / (log.name + "_" + log.engine + ".csv")).string();
       write_file_atomically(csv, flight_csv(log));
       out << log.engine << ": " << log.samples.size() << " samples"
@@ -70,7 +94,7 @@ Command add_demo_command(CLI::App& app) {
     for (auto& a : open.aircraft) a.controllers.clear();
     std::vector<control::FlightLog> sas_logs;
     for (const aero::Scenario* s : {static_cast<const aero::Scenario*>(&open), &closed}) {
-      control::FlightLog log = plugin::run_scenario(*s).front();
+      control::FlightLog log = run_scenario_interruptible(*s, {}, kStopped).front();
       const std::string csv =
           (dir / (closed.name + (s == &open ? "_open_loop" : "_closed_loop") + ".csv")).string();
       write_file_atomically(csv, flight_csv(log));

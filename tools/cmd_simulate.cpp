@@ -3,12 +3,14 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <sstream>
 
 #include "aero/scenario_loader.h"
 #include "plugin/scenario_runner.h"
 #include "tools/atomic_file.h"
 #include "tools/commands.h"
 #include "tools/flight_csv.h"
+#include "tools/interrupt.h"
 #include "tools/plot.h"
 
 namespace tools {
@@ -51,21 +53,11 @@ Command add_simulate_command(CLI::App& app) {
   return [o](std::ostream& out) {
     const aero::Scenario sc = aero::load_scenario(o->scenario);
     // Outputs never replace an input, nor each other.
-    const std::vector<std::string> outputs = o->plot.empty() ? std::vector<std::string>{o->out}
-                                                             : std::vector<std::string>{o->out, o->plot};
+    std::vector<std::string> outputs = {o->out};
+    if (!o->plot.empty()) outputs.push_back(o->plot);
     std::vector<std::string> inputs = {o->scenario};
     for (const auto& a : sc.aircraft) inputs.push_back(a.resolved_file);
-    for (const std::string& output : outputs) {
-      for (const std::string& input : inputs) {
-        std::error_code ec;
-        if (std::filesystem::equivalent(input, output, ec)) {
-          throw std::runtime_error("refusing to overwrite the input '" + input + "' with an output");
-        }
-      }
-    }
-    if (!o->plot.empty() && std::filesystem::absolute(o->plot) == std::filesystem::absolute(o->out)) {
-      throw std::runtime_error("--plot and --out name the same file '" + o->out + "'");
-    }
+    check_outputs_spare_inputs(outputs, inputs);
     plugin::RunOverrides ov;
     if (!o->engine.empty()) ov.engine = parse_engine(o->engine);
     if (o->integrator == "rk4") ov.integrator = aero::IntegratorKind::Rk4;
@@ -75,21 +67,36 @@ Command add_simulate_command(CLI::App& app) {
     ov.duration_s = o->duration;
     ov.substeps = o->substeps;
     plugin::PreparedRun run = plugin::prepare_run(sc, ov);
+    throw_if_interrupted("before the run started; nothing was written");
+    run.stop_requested = [] { return interrupt_requested(); };
     const double T = run.settings.duration_s;
     if (run.settings.steps >= 100000) {
       run.progress = [T](double t) { std::cerr << "\r  simulated " << t << " of " << T << " s" << std::flush; };
     }
     const std::vector<control::FlightLog> logs = plugin::run_prepared(run);
     if (run.progress) std::cerr << "\n";
+    // An interrupted run writes its log up to the stop, whole (as a run stopped
+    // by a guard does), but no plot: the previous PNG, if any, stays.
+    const bool interrupted = interrupt_requested();
+    std::string written;
     for (const auto& log : logs) {
       const std::string path = path_for(o->out, log.name, logs.size());
-      write_file_atomically(path, flight_csv(log));
+      check_outputs_spare_inputs({path}, inputs);  // RUN.<body>.csv of several bodies, too
+      write_flight_csv_file(log, path);
+      written += (written.empty() ? "" : ", ") + path;
       out << log.name << ": " << log.samples.size() << " samples on the " << log.engine << " engine -> " << path
           << "\n";
-      if (!o->plot.empty()) {
+      if (!o->plot.empty() && !interrupted) {
         plot_flight({{log.name + " (" + log.engine + ")", &log}}, sc.name + ": " + log.name,
                     path_for(o->plot, log.name, logs.size()));
       }
+    }
+    if (interrupted) {
+      const double t_stop = logs.empty() ? 0.0 : logs.front().status.t_s;
+      std::ostringstream why;
+      why << "run stopped at t = " << t_stop << " s of " << T << " s; the log up to that moment was written to "
+          << written << (o->plot.empty() ? "" : " (no plot)");
+      throw Interrupted(interrupt_signal(), why.str());
     }
     for (const auto& log : logs) {
       if (!log.status.ok) {

@@ -15,6 +15,8 @@
 #include <nlohmann/json.hpp>
 
 #include "aero/scenario_loader.h"
+#include "tools/atomic_file.h"
+#include "tools/interrupt.h"
 #include "tools/text_split.h"
 #include "tools/commands.h"
 #include "tools/plot.h"
@@ -137,14 +139,7 @@ Command add_upset_study_command(CLI::App& app) {
     upset_scenario(base, {}, {});  // checks: one aircraft from a trim
     std::vector<std::string> inputs = {o->scenario, base.aircraft[0].resolved_file};
     const std::vector<Candidate> candidates = parse_candidates(o->controllers, base, inputs);
-    if (!o->plot.empty()) {
-      for (const std::string& in : inputs) {
-        std::error_code ec;
-        if (std::filesystem::equivalent(in, o->plot, ec)) {
-          throw std::runtime_error("refusing to overwrite the input '" + in + "' with the plot");
-        }
-      }
-    }
+    if (!o->plot.empty()) check_outputs_spare_inputs({o->plot}, inputs);
     RecoveryCriteria c;
     c.t_settle_max_s = o->t_settle_max_s;
     c.angle_tol_rad = o->angle_tol_deg * kDeg;
@@ -163,6 +158,10 @@ Command add_upset_study_command(CLI::App& app) {
                 << std::flush;
     };
     const auto results = run_upset_study(base, cases, candidates, ov, c, o->jobs, progress);
+    if (interrupt_requested()) {
+      std::cerr << "\n";  // end the progress line
+      throw_if_interrupted("upset study stopped; no table, JSON or plot written");
+    }
 
     std::vector<std::size_t> recovered(candidates.size(), 0);
     for (const auto& row : results) {

@@ -7,6 +7,7 @@
 
 #include "aero/rotation.h"
 #include "plugin/scenario_runner.h"
+#include "tools/interruptible_run.h"
 
 namespace tools {
 namespace {
@@ -74,7 +75,7 @@ CrosscheckResult crosscheck(const aero::Scenario& scenario, const std::vector<do
     ref_o.integrator = aero::IntegratorKind::DormandPrince;
     ref_o.dt_s = dt;
     ref_o.substeps = 1;
-    control::FlightLog ref = plugin::run_scenario(one, ref_o).front();
+    control::FlightLog ref = run_scenario_interruptible(one, ref_o, "cross-check stopped; nothing written").front();
     if (!ref.status.ok) throw std::runtime_error("reference run (native, dt " + std::to_string(dt) + " s) failed at t = " +
                                                  std::to_string(ref.status.t_s) + " s: " + ref.status.reason);
     for (const std::string& e : engines) {
@@ -82,7 +83,7 @@ CrosscheckResult crosscheck(const aero::Scenario& scenario, const std::vector<do
       o.engine = e == "bullet" ? aero::EngineKind::Bullet : aero::EngineKind::Linear;
       o.dt_s = dt;
       o.substeps = 1;
-      CrosscheckRun run{e, dt, {}, plugin::run_scenario(one, o).front()};
+      CrosscheckRun run{e, dt, {}, run_scenario_interruptible(one, o, "cross-check stopped; nothing written").front()};
       run.max_abs_error = max_abs_error(run.log, ref);
       r.runs.push_back(std::move(run));
     }

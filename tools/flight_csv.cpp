@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "aero/rotation.h"
+#include "tools/atomic_file.h"
 
 namespace tools {
 
@@ -18,11 +19,12 @@ const std::vector<std::string>& flight_csv_columns() {
   return cols;
 }
 
-std::string flight_csv(const control::FlightLog& log) {
-  std::string out;
+void write_flight_csv(const control::FlightLog& log, const std::function<void(std::string_view)>& sink) {
+  std::string line;
   const auto& cols = flight_csv_columns();
-  for (size_t i = 0; i < cols.size(); ++i) out += (i ? "," : "") + cols[i];
-  out += "\n";
+  for (size_t i = 0; i < cols.size(); ++i) line += (i ? "," : "") + cols[i];
+  line += "\n";
+  sink(line);
   char buf[32];
   for (const auto& s : log.samples) {
     const aero::EulerAngles e = aero::euler_from_quaternion(s.state.q_NB);
@@ -35,14 +37,27 @@ std::string flight_csv(const control::FlightLog& log) {
                           s.deflections.delta_e_rad, s.deflections.delta_a_rad, s.deflections.delta_r_rad,
                           s.deflections.thrust_N,
                           s.gust_B_m_s.x(), s.gust_B_m_s.y(), s.gust_B_m_s.z()};
+    line.clear();
     for (size_t i = 0; i < std::size(row); ++i) {
       std::snprintf(buf, sizeof buf, "%.17g", row[i] == 0.0 ? 0.0 : row[i]);  // no "-0"
-      out += (i ? "," : "");
-      out += buf;
+      line += (i ? "," : "");
+      line += buf;
     }
-    out += "\n";
+    line += "\n";
+    sink(line);
   }
+}
+
+std::string flight_csv(const control::FlightLog& log) {
+  std::string out;
+  write_flight_csv(log, [&out](std::string_view row) { out += row; });
   return out;
+}
+
+void write_flight_csv_file(const control::FlightLog& log, const std::string& path) {
+  AtomicFile f(path);
+  write_flight_csv(log, [&f](std::string_view row) { f.write(row); });
+  f.commit();
 }
 
 int CsvTable::column(const std::string& name) const {

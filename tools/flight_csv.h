@@ -2,7 +2,9 @@
 // CSV of a flight log: a header of named columns with units, one row per
 // logged sample, numbers with 17 significant digits (round-trip exact, so two
 // identical runs give byte-identical files).
+#include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "control/flight_log.h"
@@ -13,6 +15,15 @@ namespace tools {
 const std::vector<std::string>& flight_csv_columns();
 
 std::string flight_csv(const control::FlightLog& log);
+
+/// The same bytes as flight_csv, handed to `sink` a row at a time (a 1-hour
+/// log at every 0.01 s step is ~190 MB of text: streamed to an AtomicFile it
+/// never exists whole in memory).
+void write_flight_csv(const control::FlightLog& log, const std::function<void(std::string_view)>& sink);
+
+/// write_flight_csv into `path`, whole or not at all (tools/atomic_file.h).
+/// Throws std::runtime_error naming the path and the reason.
+void write_flight_csv_file(const control::FlightLog& log, const std::string& path);
 
 /// Reads a CSV written by flight_csv back (for tests and plots).
 struct CsvTable {

@@ -1,15 +1,21 @@
 #include "tools/plot.h"
 
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
-#include <map>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 
 #include "tools/flight_csv.h"
+#include "tools/interrupt.h"
 
 namespace tools {
 namespace {
@@ -38,11 +44,31 @@ void run_gnuplot(const TempDir& dir, const std::string& script, const std::strin
   const std::filesystem::path script_path = dir.path / "plot.gp";
   std::ofstream(script_path) << "set terminal pngcairo noenhanced size 1400,1000 font 'sans,10'\nset output "
                              << quoted(tmp_png.string()) << "\n" << script;
-  const std::string cmd = "gnuplot " + quoted(script_path.string()) + " 2>" + quoted((dir.path / "err").string());
-  if (std::system(cmd.c_str()) != 0 || !std::filesystem::exists(tmp_png)) {
+  // posix_spawnp, not std::system: system() ignores SIGINT in the caller while
+  // gnuplot runs, so a Ctrl-C sent to aerobullet alone would be lost.
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  const std::string err_path = (dir.path / "err").string();
+  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  std::string arg0 = "gnuplot", arg1 = script_path.string();
+  char* argv[] = {arg0.data(), arg1.data(), nullptr};
+  pid_t pid = 0;
+  const int spawned = posix_spawnp(&pid, "gnuplot", &actions, nullptr, argv, environ);
+  posix_spawn_file_actions_destroy(&actions);
+  int wstatus = 0;
+  bool ok = spawned == 0;
+  if (ok) {
+    while (::waitpid(pid, &wstatus, 0) < 0 && errno == EINTR) {
+    }
+    ok = WIFEXITED(wstatus) && WEXITSTATUS(wstatus) == 0;
+  }
+  throw_if_interrupted("no plot written to '" + png_path + "'");  // the staged PNG goes with the TempDir
+  if (!ok || !std::filesystem::exists(tmp_png)) {
     std::ifstream err(dir.path / "err");
     std::string first;
     std::getline(err, first);
+    if (spawned != 0) first = std::strerror(spawned);
     throw std::runtime_error("gnuplot failed writing '" + png_path + "'" + (first.empty() ? "" : ": " + first) +
                              " (is gnuplot installed? apt-get install gnuplot-nox)");
   }
@@ -72,7 +98,9 @@ void plot_flight(const std::vector<PlotSeries>& series, const std::string& title
   std::vector<std::string> files;
   for (size_t i = 0; i < series.size(); ++i) {
     const std::string f = (dir.path / ("run" + std::to_string(i) + ".csv")).string();
-    std::ofstream(f) << flight_csv(*series[i].log);
+    std::ofstream csv(f, std::ios::binary);
+    write_flight_csv(*series[i].log, [&csv](std::string_view row) { csv << row; });  // streamed: no 190 MB string
+    if (!csv.flush()) throw std::runtime_error("cannot stage the data of '" + png_path + "' in " + dir.path.string());
     files.push_back(f);
   }
   struct Panel {

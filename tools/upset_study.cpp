@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "aero/rotation.h"
+#include "tools/interrupt.h"
 
 namespace tools {
 namespace {
@@ -197,6 +198,7 @@ CaseResult run_upset_case(const aero::Scenario& base, const aero::AircraftInitia
   try {
     const aero::Scenario s = upset_scenario(base, p, candidate.controllers);
     plugin::PreparedRun run = plugin::prepare_run(s, overrides);
+    run.stop_requested = [] { return interrupt_requested(); };  // Ctrl-C: the study is thrown away
     const aero::RigidBodyState trim = run.bodies.at(0).trim.state;
     const double g = run.settings.gravity_m_s2;
     const std::vector<control::FlightLog> logs = plugin::run_prepared(run);
@@ -220,7 +222,7 @@ std::vector<std::vector<CaseResult>> run_upset_study(
   std::size_t done = 0;
   std::mutex m;
   const auto work = [&] {
-    for (std::size_t k = next++; k < total; k = next++) {
+    for (std::size_t k = next++; k < total && !interrupt_requested(); k = next++) {
       const std::size_t i = k / candidates.size(), j = k % candidates.size();
       results[i][j] = run_upset_case(base, cases[i], candidates[j], overrides, c);
       std::lock_guard<std::mutex> lock(m);
