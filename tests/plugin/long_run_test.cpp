@@ -150,12 +150,13 @@ TEST_P(LongRunTest, OneHourWithThePitchSasStaysFiniteAtTheTrimWithoutMemoryGrowt
   const double dh_final = log.samples.back().state.altitude_m() - r.trim.altitude_m();
 
   // Memory: VmRSS at 60 min against 10 min. Allowed: the 3000 samples logged in
-  // between (a vector may double its capacity: 2x) and 1 MiB of allocator
-  // slack. A leak of 4 bytes per step (300000 steps) would exceed it.
+  // between (every engine reserves the log: its pages are touched as it fills)
+  // and 512 kB of page and allocator slack. A leak of 2 bytes per step (600 kB
+  // over the 300000 steps) would exceed it. Measured: +608 kB on every engine.
   ASSERT_GT(r.rss_10_min_kB, 0);
   ASSERT_GT(r.rss_60_min_kB, 0);
-  const long log_kB = static_cast<long>(2 * 3000 * sizeof(control::FlightSample) / 1024);
-  EXPECT_LE(r.rss_60_min_kB - r.rss_10_min_kB, log_kB + 1024);
+  const long log_kB = static_cast<long>(3000 * sizeof(control::FlightSample) / 1024);
+  EXPECT_LE(r.rss_60_min_kB - r.rss_10_min_kB, log_kB + 512);
   rusage ru{};
   getrusage(RUSAGE_SELF, &ru);
 
