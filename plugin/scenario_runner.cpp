@@ -15,7 +15,7 @@
 namespace plugin {
 namespace {
 
-control::GustSource make_gust(const aero::TurbulenceSettings& t, std::uint64_t seed) {
+control::GustSource make_gust(const aero::TurbulenceSettings& t, std::uint64_t seed, double period_s) {
   if (t.model == aero::TurbulenceModel::None) return {};
   aero::DrydenParams params;
   switch (t.spec) {
@@ -38,8 +38,27 @@ control::GustSource make_gust(const aero::TurbulenceSettings& t, std::uint64_t s
       break;
     }
   }
-  auto dryden = std::make_shared<aero::DrydenTurbulence>(params, seed);
-  return [dryden](double dt, double V, double h) { return dryden->step(dt, V, h); };
+  // The gust is drawn on the scenario's step grid, t_k = k * period, and held
+  // in between (zero-order hold), by the time the chain has stepped: Bullet
+  // steps the chain every substep, the native and linear engines every step,
+  // and all of them then fly the same gust samples (differing only through the
+  // V and h at the sample instants), whatever the substep count.
+  struct Sampled {
+    aero::DrydenTurbulence dryden;
+    double period_s;
+    double elapsed_s = 0.0;
+    long next_k = 0;
+    Eigen::Vector3d held_B_m_s = Eigen::Vector3d::Zero();
+  };
+  auto g = std::make_shared<Sampled>(Sampled{aero::DrydenTurbulence(params, seed), period_s});
+  return [g](double dt, double V, double h) {
+    if (g->elapsed_s >= (static_cast<double>(g->next_k) - 1e-6) * g->period_s) {
+      g->held_B_m_s = g->dryden.step(g->period_s, V, h);
+      ++g->next_k;
+    }
+    g->elapsed_s += dt;
+    return g->held_B_m_s;
+  };
 }
 
 aero::ActuatorSet make_actuators(const aero::ScenarioAircraft& a, const aero::Controls& initial) {
@@ -112,7 +131,7 @@ PreparedRun prepare_run(const aero::Scenario& sc, const RunOverrides& ov) {
         model, p, make_actuators(a, u0),
         control::make_command_source([inputs, u0](double t) { return inputs.command(t, u0); }, b.controllers,
                                      p.wind_N_m_s),
-        make_gust(sc.wind.turbulence, sc.wind.turbulence.seed + index++));
+        make_gust(sc.wind.turbulence, sc.wind.turbulence.seed + index++, st.dt_s));
     run.bodies.push_back(std::move(b));
   }
   for (const aero::ScenarioRigidBody& r : sc.rigid_bodies) {

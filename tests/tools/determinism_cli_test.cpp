@@ -168,10 +168,13 @@ TEST_F(Determinism, UpsetStudyOnBulletIsTheSameWithOneAndTwoJobs) {
 // What breaks it (documented, checked so the README stays true). Without
 // turbulence: the same step spelled through --dt/--substeps gives the file's
 // run again; 4 substeps instead of 2 change the bits, but only by Bullet's
-// first-order error (measured 6.6e-3 m/s in u). With turbulence the substep
-// count also changes the gust realization: the chain draws a gust per chain
-// step, which on Bullet is a substep (the same Dryden process, exactly
-// discretized, but other samples). Measured: 0.57 m/s in u, 5.4 m/s in gust_w.
+// first-order error (measured 6.6e-3 m/s in u). With turbulence too: the
+// gust is drawn on the scenario's step grid whatever the substeps
+// (plugin/scenario_runner.cpp), so 2 and 4 substeps fly the same gust samples,
+// which differ only through the V and h the Dryden filters see at the sample
+// instants (first order again); before the gusts were drawn per step this was
+// another realization (0.57 m/s in u, 5.4 m/s in gust_w). And Bullet and the
+// native engine at the same dt see the same gusts.
 TEST_F(Determinism, ADifferentStepChangesTheBitsTheSameStepDoesNot) {
   const std::string calm = turbulent_scenario("calm.yaml", 0, 2, false);
   ASSERT_EQ(binary("simulate " + calm + " --engine bullet --out " + path("file.csv")), 0) << read(dir / "stderr.txt");
@@ -194,8 +197,12 @@ TEST_F(Determinism, ADifferentStepChangesTheBitsTheSameStepDoesNot) {
   const std::string gusty = turbulent_scenario("gusty.yaml", 42);
   ASSERT_EQ(binary("simulate " + gusty + " --engine bullet --out " + path("g2.csv")), 0);
   ASSERT_EQ(binary("simulate " + gusty + " --engine bullet --substeps 4 --out " + path("g4.csv")), 0);
+  ASSERT_EQ(binary("simulate " + gusty + " --engine native --out " + path("gn.csv")), 0);
   const tools::CsvTable g2 = tools::parse_csv(read(dir / "g2.csv")), g4 = tools::parse_csv(read(dir / "g4.csv"));
-  EXPECT_GT(max_diff(g2, g4, "gust_w_m_s"), 0.1);  // another realization, not a first-order change
+  const tools::CsvTable gn = tools::parse_csv(read(dir / "gn.csv"));
+  EXPECT_LT(max_diff(g2, g4, "gust_w_m_s"), 0.05);  // the same realization: first-order change only
+  EXPECT_LT(max_diff(g2, g4, "u_m_s"), 0.05);
+  EXPECT_LT(max_diff(g2, gn, "gust_w_m_s"), 0.05);  // Bullet and native: the same gust samples
 }
 
 }  // namespace
