@@ -5,6 +5,7 @@
 // control/localization/localization_flight_controller.h). SI units, radians,
 // angle-space vectors in the paper's order [theta, phi, psi] (seed 001, section 3).
 #include <Eigen/Core>
+#include <cstdint>
 #include <vector>
 
 namespace aero {
@@ -27,6 +28,37 @@ enum class LocalizationMomentAxes { Body, Stability, Wind };
 struct LocalizationSetpoint {
   double t_s = 0.0;
   Eigen::Vector3d offset_rad = Eigen::Vector3d::Zero();  ///< [theta, phi, psi]
+};
+
+/// What the controller BELIEVES of the aircraft, as factors on the true
+/// values (the aircraft flown stays the true one): the robustness cases of
+/// issue 5. mass and inertia scale the mass properties of the controller's
+/// model (J of K0 (16); with derivatives: exact also f and B of (11)),
+/// control_derivatives scales its S L B1 (12), (16) (and B of (11)). Applied
+/// after the gain design: requirements are designed on the true model, so a
+/// case differs from the nominal one only through the law's run-time model.
+/// Each factor > 0; 1 = no error.
+struct LocalizationModelError {
+  double mass = 1.0;
+  double inertia = 1.0;              ///< all of Ixx, Iyy, Izz, Ixz
+  double control_derivatives = 1.0;  ///< all of M_delta (rows L M N, cols de da dr)
+  bool any() const { return mass != 1.0 || inertia != 1.0 || control_derivatives != 1.0; }
+};
+
+/// White Gaussian noise on the angles [theta, phi, psi] as the controller
+/// sees them: x_meas,k = x_k + sigma n_k, n_k ~ N(0, 1) independent per angle
+/// and sample, from aero::PortableNormal(seed) (aero/turbulence.h: the same
+/// sequence for a seed on every platform). sigma_i >= 0; all 0: no noise.
+struct LocalizationMeasurementNoise {
+  Eigen::Vector3d sigma_rad = Eigen::Vector3d::Zero();
+  std::uint64_t seed = 0;
+  bool any() const { return (sigma_rad.array() > 0.0).any(); }
+};
+
+/// The heading setpoint (control/localization/setpoint_schedule.h).
+enum class LocalizationHeadingSetpoint {
+  Hold,             ///< psi0 = trim heading + the schedule's offset (the paper's constant setpoints)
+  CoordinatedTurn,  ///< plus the integral of g tan(phi_ref) / V of a coordinated level turn
 };
 
 struct LocalizationSpec {
@@ -56,6 +88,9 @@ struct LocalizationSpec {
   LocalizationMomentAxes moment_axes = LocalizationMomentAxes::Body;
   bool trim_feedforward = true;  ///< delta_ff = the trim deflections (false: 0, the paper's bare law)
   std::vector<LocalizationSetpoint> setpoints;  ///< times strictly increasing, >= 0; empty: hold the trim
+  LocalizationHeadingSetpoint heading_setpoint = LocalizationHeadingSetpoint::Hold;
+  LocalizationModelError model_error;
+  LocalizationMeasurementNoise measurement_noise;
 };
 
 }  // namespace aero

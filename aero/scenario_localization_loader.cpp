@@ -23,7 +23,8 @@ const std::vector<std::string> kParameterKeys = {"tau_s", "a", "mu_s", "d", "kba
 
 /// A [theta, phi, psi] vector: one number (all three) or a list of three, in
 /// one of the spellings `alts`; each entry > 0. `def` when absent.
-Eigen::Vector3d read_vec3(const Section& s, const Alts& alts, const Eigen::Vector3d& def, const std::string& what) {
+Eigen::Vector3d read_vec3(const Section& s, const Alts& alts, const Eigen::Vector3d& def, const std::string& what,
+                          bool allow_zero = false) {
   const Section::Entry* e = one_of(s, alts);
   if (!e) return def;
   double to_si = 1.0;
@@ -32,7 +33,10 @@ Eigen::Vector3d read_vec3(const Section& s, const Alts& alts, const Eigen::Vecto
   }
   const Reader& r = s.reader();
   const std::string f = s.field(e->key);
-  const std::string fix = "give " + what + " as one number > 0 (all three angles) or a list [theta, phi, psi] of three";
+  const std::string bound = allow_zero ? ">= 0" : "> 0";
+  const std::string fix =
+      "give " + what + " as one number " + bound + " (all three angles) or a list [theta, phi, psi] of three";
+  const auto ok = [allow_zero](double x) { return allow_zero ? x >= 0.0 : x > 0.0; };
   Eigen::Vector3d v;
   if (e->value.IsSequence()) {
     if (e->value.size() != 3) {
@@ -41,12 +45,14 @@ Eigen::Vector3d read_vec3(const Section& s, const Alts& alts, const Eigen::Vecto
     for (int i = 0; i < 3; ++i) {
       const YAML::Node n = e->value[static_cast<std::size_t>(i)];
       v(i) = read_number(r, n, e->key_node.Mark(), f + "[" + std::to_string(i) + "]", what) * to_si;
-      if (!(v(i) > 0.0)) r.fail(n.Mark(), f + "[" + std::to_string(i) + "]", "must be > 0 (got " + n.Scalar() + ")", fix);
+      if (!ok(v(i))) {
+        r.fail(n.Mark(), f + "[" + std::to_string(i) + "]", "must be " + bound + " (got " + n.Scalar() + ")", fix);
+      }
     }
     return v;
   }
   const double x = read_number(r, e->value, e->key_node.Mark(), f, what) * to_si;
-  if (!(x > 0.0)) r.fail(e->value.Mark(), f, "must be > 0 (got " + e->value.Scalar() + ")", fix);
+  if (!ok(x)) r.fail(e->value.Mark(), f, "must be " + bound + " (got " + e->value.Scalar() + ")", fix);
   return Eigen::Vector3d::Constant(x);
 }
 
@@ -87,6 +93,31 @@ void read_parameters(const Section& q, LocalizationSpec& l) {
   l.k = read_positive(q, "k", l.k, "the common gain k of (17)");
 }
 
+void read_model_error(const Section& q, LocalizationSpec& l) {
+  LocalizationModelError& m = l.model_error;
+  const char* keys[3] = {"mass", "inertia", "control_derivatives"};
+  double* out[3] = {&m.mass, &m.inertia, &m.control_derivatives};
+  for (int i = 0; i < 3; ++i) {
+    const Quantity f = q.quantity({{keys[i], 1.0}}, false, 1.0, "the factor on the true value the controller believes");
+    if (f.present && !(f.si >= 0.1 && f.si <= 10.0)) {
+      fail_at(q.reader(), f, "must lie between 0.1 and 10 (a factor on the true value; got " + fmt(f.si) + ")",
+              "give the controller's belief as a factor, e.g. 1.2 for +20 %, 0.8 for -20 %");
+    }
+    *out[i] = f.si;
+  }
+}
+
+void read_noise(const Section& q, LocalizationSpec& l) {
+  if (!q.has("sigma_rad") && !q.has("sigma_deg")) {
+    q.reader().fail(q.mark(), q.field("sigma_deg"), "missing (the noise needs its standard deviation)",
+                    "give sigma_deg (or sigma_rad): one number or [theta, phi, psi]");
+  }
+  l.measurement_noise.sigma_rad = read_vec3(q, {{"sigma_rad", 1.0}, {"sigma_deg", kDeg}}, Eigen::Vector3d::Zero(),
+                                            "the noise standard deviations of the angles", true);
+  l.measurement_noise.seed =
+      static_cast<std::uint64_t>(q.integer("seed", false, 0, 0, 9007199254740992LL, "the random seed"));
+}
+
 void read_setpoints(const Section& s, LocalizationSpec& l) {
   const auto list = s.list("setpoints", false, "setpoint schedule", "");
   if (!list) return;
@@ -120,7 +151,8 @@ void read_setpoints(const Section& s, LocalizationSpec& l) {
 
 const std::vector<std::string>& localization_keys() {
   static const std::vector<std::string> k = {"requirements", "parameters",  "derivatives", "scheduling",
-                                             "filtered_signals", "moment_axes", "feedforward", "setpoints"};
+                                             "filtered_signals", "moment_axes", "feedforward", "setpoints",
+                                             "heading_setpoint", "model_error", "measurement_noise"};
   return k;
 }
 
@@ -151,6 +183,17 @@ ControllerSpec read_localization(const Section& s, ControllerSpec c) {
                                  : (axes == "stability" ? LocalizationMomentAxes::Stability : LocalizationMomentAxes::Wind);
   l.trim_feedforward = s.choice("feedforward", {"trim", "none"}, "trim", "feedforward deflections") == "trim";
   read_setpoints(s, l);
+  l.heading_setpoint = s.choice("heading_setpoint", {"hold", "coordinated_turn"}, "hold", "heading setpoint") == "hold"
+                           ? LocalizationHeadingSetpoint::Hold
+                           : LocalizationHeadingSetpoint::CoordinatedTurn;
+  if (const auto m = s.sub("model_error", {"mass", "inertia", "control_derivatives"},
+                           "the controller's model errors (factors on the true values)", false)) {
+    read_model_error(*m, l);
+  }
+  if (const auto n = s.sub("measurement_noise", {"sigma_rad", "sigma_deg", "seed"},
+                           "the angle measurement noise (sigma, seed)", false)) {
+    read_noise(*n, l);
+  }
   return c;
 }
 

@@ -29,35 +29,34 @@ LocalizationFlightController::LocalizationFlightController(FlightControllerConfi
     : c_(std::move(config)),
       ctl_(c_.law, c_.mu_s, c_.d, period_s > 0.0 ? period_s : 1.0, FilterHold::Linear, c_.signals),
       period_s_(period_s),
-      k_(c_.params) {
+      k_(c_.params),
+      schedule_(SetpointScheduleConfig{c_.trim_angles_rad, c_.setpoints, c_.heading, c_.law.desired.phi,
+                                       c_.turn_V_ref_m_s, c_.params.g_m_s2}),
+      noise_(c_.noise.seed) {
   if (!(period_s > 0.0) || !std::isfinite(period_s)) {
     throw std::invalid_argument("localization controller: period_s must be finite and > 0");
   }
   if (c_.exact && c_.model == nullptr) {
     throw std::invalid_argument("localization controller: derivatives 'exact' needs the aircraft's model");
   }
-  for (std::size_t i = 0; i < c_.setpoints.size(); ++i) {
-    const double t = c_.setpoints[i].t_s;
-    if (!std::isfinite(t) || t < 0.0 || (i > 0 && !(t > c_.setpoints[i - 1].t_s)) ||
-        !c_.setpoints[i].offset_rad.allFinite()) {
-      throw std::invalid_argument("localization controller: setpoint " + std::to_string(i) +
-                                  ": times must be >= 0 and strictly increasing, offsets finite");
-    }
+  if (!c_.noise.sigma_rad.allFinite() || (c_.noise.sigma_rad.array() < 0.0).any()) {
+    throw std::invalid_argument("localization controller: measurement noise sigma must be finite and >= 0");
   }
-  if (!c_.trim_angles_rad.allFinite()) throw std::invalid_argument("localization controller: trim angles not finite");
-}
-
-Eigen::Vector3d LocalizationFlightController::setpoints_at(double t_s) const {
-  Eigen::Vector3d off = Eigen::Vector3d::Zero();
-  for (const auto& s : c_.setpoints) {
-    if (t_s >= s.t_s - 1e-9) off = s.offset_rad;
+  if (!std::isfinite(c_.control_derivative_factor) || c_.control_derivative_factor <= 0.0) {
+    throw std::invalid_argument("localization controller: control_derivative_factor must be finite and > 0");
   }
-  return c_.trim_angles_rad + off;
 }
 
 aero::Controls LocalizationFlightController::update(double t_s, const SignalFrame& z, const aero::Controls& xi) {
-  const Eigen::Vector3d angles(z.x(6), z.x(7), z.x(8));
-  const Eigen::Vector3d x0 = setpoints_at(t_s);
+  Eigen::VectorXd x = z.x;  // the state as the controller sees it
+  if (c_.noise.any()) {
+    for (int i = 0; i < 3; ++i) {
+      const double n = noise_.next();  // drawn for every angle and sample: the sequence does not depend on sigma
+      x(6 + i) += c_.noise.sigma_rad(i) * n;
+    }
+  }
+  const Eigen::Vector3d angles(x(6), x(7), x(8));
+  const Eigen::Vector3d x0 = schedule_.advance(t_s);
   const double u = z.airspeed_m_s * std::cos(z.alpha_rad) * std::cos(z.beta_rad);
   LawOutput out;
   LocalizationTraceSample tr;
@@ -65,8 +64,9 @@ aero::Controls LocalizationFlightController::update(double t_s, const SignalFram
     double rho = 0.0;
     if (c_.law.scheduling == GainScheduling::DynamicPressure) rho = aero::isa1976(-z.x(11)).rho_kg_m3;
     if (c_.exact) {
-      const aero::RigidBodyState s = aero::state_from_euler(z.x);
-      const EulerAffineForm af = euler_affine_form(*c_.model, k_, s, xi.thrust_N);
+      const aero::RigidBodyState s = aero::state_from_euler(x);
+      EulerAffineForm af = euler_affine_form(*c_.model, k_, s, xi.thrust_N);
+      af.B *= c_.control_derivative_factor;
       LawInputs li;
       li.angles_rad = angles;
       li.rates_rad_s = af.rates_rad_s;
@@ -122,7 +122,13 @@ std::string LocalizationFlightController::describe() const {
     << 1.0 / period_s_ << " Hz: tau = " << vec({l.desired.theta.tau_s, l.desired.phi.tau_s, l.desired.psi.tau_s})
     << " s, a = " << vec({l.desired.theta.a, l.desired.phi.a, l.desired.psi.a}) << ", mu = " << vec(c_.mu_s)
     << " s, d = " << vec(c_.d) << ", k = " << l.k << ", kbar = " << vec(l.kbar) << ", "
-    << c_.setpoints.size() << " setpoint entries";
+    << c_.setpoints.size() << " setpoint entries"
+    << (c_.heading == aero::LocalizationHeadingSetpoint::CoordinatedTurn ? ", heading: coordinated turn" : "");
+  if (c_.model_error.any()) {
+    o << ", model error (mass " << c_.model_error.mass << ", inertia " << c_.model_error.inertia
+      << ", control derivatives " << c_.model_error.control_derivatives << ")";
+  }
+  if (c_.noise.any()) o << ", angle noise sigma = " << vec(c_.noise.sigma_rad) << " rad (seed " << c_.noise.seed << ")";
   return o.str();
 }
 
@@ -190,6 +196,24 @@ std::unique_ptr<LocalizationFlightController> make_localization_controller(const
     c.params = ctx.params;
     c.trim_angles_rad = paper_order(aero::euler_from_quaternion(ctx.trim.state.q_NB));
     c.setpoints = s.setpoints;
+    c.heading = s.heading_setpoint;
+    c.turn_V_ref_m_s = in0.air.V_m_s;
+    c.noise = s.measurement_noise;
+    // What the controller believes (applied after the design, which used the true model).
+    const aero::LocalizationModelError& me = s.model_error;
+    if (!(me.mass > 0.0) || !(me.inertia > 0.0) || !(me.control_derivatives > 0.0) || !std::isfinite(me.mass) ||
+        !std::isfinite(me.inertia) || !std::isfinite(me.control_derivatives)) {
+      throw std::invalid_argument("model_error factors must be finite and > 0");
+    }
+    c.model_error = me;
+    l.J_B *= me.inertia;
+    l.SLB1 *= me.control_derivatives;
+    c.control_derivative_factor = me.control_derivatives;
+    c.params.mass.mass_kg *= me.mass;
+    c.params.mass.Ixx_kg_m2 *= me.inertia;
+    c.params.mass.Iyy_kg_m2 *= me.inertia;
+    c.params.mass.Izz_kg_m2 *= me.inertia;
+    c.params.mass.Ixz_kg_m2 *= me.inertia;
     return std::make_unique<LocalizationFlightController>(std::move(c), period_s);
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(spec.where + ": " + e.what());

@@ -5,7 +5,12 @@
 //
 // At each sample t (period T):
 //   x  = [theta, phi, psi] = SignalFrame x(6), x(7), x(8)   (measured)
-//   x0 = trim angles + offset(t),  offset(t) = the last schedule entry with t_s <= t (0 before the first)
+//   x0 = trim angles + offset(t),  offset(t) = the last schedule entry with t_s <= t (0 before the first);
+//        heading_setpoint coordinated_turn adds int g tan(phi_ref)/V dt to psi0 (setpoint_schedule.h)
+//   measurement noise (optional): x += sigma n, n ~ N(0, 1) per angle and sample, aero::PortableNormal(seed)
+//        (aero/localization_spec.h); the law, the filters and the exact model all see the noisy angles
+//   model error (optional): J, S L B1 (and for exact: the mass properties of f, B and B's scale) are
+//        what the controller believes (make_localization_controller applies the factors)
 //   air data: u = V cos alpha cos beta (the body x air-relative speed of (17), = x(0) in still air),
 //             V = airspeed, alpha, beta; rho = ISA 1976 at the altitude (aero/atmosphere.h), the density
 //             aero::make_aero_inputs gives the model (the perturbation model itself ignores rho;
@@ -31,7 +36,9 @@
 #include "aero/six_dof.h"
 #include "control/controller.h"
 #include "control/controller_factory.h"
+#include "aero/turbulence.h"
 #include "control/localization/localization_law.h"
+#include "control/localization/setpoint_schedule.h"
 
 namespace control::localization {
 
@@ -45,27 +52,34 @@ struct FlightControllerConfig {
   aero::SixDofParams params;                       ///< exact only: mass, gravity, steady wind
   Eigen::Vector3d trim_angles_rad = Eigen::Vector3d::Zero();  ///< setpoint base [theta, phi, psi]
   std::vector<aero::LocalizationSetpoint> setpoints;          ///< offsets; times strictly increasing
+  aero::LocalizationHeadingSetpoint heading = aero::LocalizationHeadingSetpoint::Hold;
+  double turn_V_ref_m_s = 0.0;                     ///< CoordinatedTurn: V of g tan(phi_ref) / V (the trim airspeed)
+  aero::LocalizationMeasurementNoise noise;        ///< on the angles the controller sees
+  double control_derivative_factor = 1.0;          ///< exact only: believed B of (11) = factor * the model's B
+  aero::LocalizationModelError model_error;        ///< as applied (for describe() and the logs)
   std::string design_text;                         ///< parameter_design.h explanation ("" for explicit parameters)
 };
 
 /// One controller sample, for logs and tests.
 struct LocalizationTraceSample {
   double t_s = 0.0;
-  Eigen::Vector3d angles_rad, setpoints_rad, F, rates_rad_s, accelerations_rad_s2, delta_rad;
+  Eigen::Vector3d angles_rad, setpoints_rad, F, rates_rad_s, accelerations_rad_s2, delta_rad;  ///< angles: as seen (noisy)
   std::array<bool, 3> saturated{};
 };
 
 class LocalizationFlightController final : public Controller {
  public:
-  /// Throws std::invalid_argument: what the law and filters throw, period_s not > 0, exact without a
-  /// model, setpoint times not strictly increasing or negative.
+  /// Throws std::invalid_argument: what the law, the filters and SetpointSchedule throw, period_s not
+  /// > 0, exact without a model, a negative or non-finite noise sigma or control_derivative_factor <= 0.
   LocalizationFlightController(FlightControllerConfig config, double period_s);
   aero::Controls update(double t_s, const SignalFrame& z, const aero::Controls& xi) override;
   double period_s() const override { return period_s_; }
   std::string describe() const override;
 
-  /// x0 at time t: trim angles + the schedule's offset.
-  Eigen::Vector3d setpoints_at(double t_s) const;
+  /// The stepped setpoints at time t: trim angles + the schedule's offset (without the turn's heading).
+  Eigen::Vector3d setpoints_at(double t_s) const { return schedule_.stepped_at(t_s); }
+  /// The setpoint schedule (its turn integral is advanced by update()).
+  const SetpointSchedule& schedule() const { return schedule_; }
   const FlightControllerConfig& config() const { return c_; }
   /// Every sample so far (the first 10^6).
   const std::vector<LocalizationTraceSample>& trace() const { return trace_; }
@@ -75,13 +89,18 @@ class LocalizationFlightController final : public Controller {
   LocalizationController ctl_;
   double period_s_;
   aero::RigidBodyConstants k_;
+  SetpointSchedule schedule_;
+  aero::PortableNormal noise_;
   std::vector<LocalizationTraceSample> trace_;
 };
 
 /// The scenario's `localization` spec at the context's trim: requirements -> design_parameters (the
 /// design condition = ctx.trim; needs a trimmed start) or the explicit parameters; S L B1 of the model
 /// at ctx.trim (control_moment_derivatives_fd / qbar), re-expressed in spec.moment_axes at the trim's
-/// alpha, beta (so K0 is the same at the trim whichever axes are chosen). Throws std::invalid_argument
+/// alpha, beta (so K0 is the same at the trim whichever axes are chosen). The spec's model_error then
+/// scales what the law believes: J_B by inertia, S L B1 and the exact B by control_derivatives, the exact
+/// model's mass properties by mass and inertia (after the design, which uses the true model). The
+/// coordinated-turn heading uses V = the trim airspeed and g of ctx.params. Throws std::invalid_argument
 /// prefixed by spec.where (no model, an untrimmed start with requirements, invalid parameters) and what
 /// design_parameters throws, prefixed likewise.
 std::unique_ptr<LocalizationFlightController> make_localization_controller(const aero::ControllerSpec& spec,

@@ -94,6 +94,41 @@ TEST(ScenarioLocalization, DefaultsAreThePapersAndParametersLoad) {
   EXPECT_DOUBLE_EQ(p.k, 100.0);
 }
 
+TEST(ScenarioLocalization, RobustnessFieldsLoadWithUnitsAndDefaults) {
+  const Scenario s = load_text(kHead +
+                               "      - type: localization\n"
+                               "        heading_setpoint: coordinated_turn\n"
+                               "        model_error: {mass: 1.2, inertia: 0.8, control_derivatives: 1.2}\n"
+                               "        measurement_noise: {sigma_deg: [0.1, 0, 0.2], seed: 7}\n"
+                               "      - type: localization\n"
+                               "        model_error: {inertia: 1.2}\n"
+                               "        measurement_noise: {sigma_rad: 0.001}\n"
+                               "      - {type: localization}\n" +
+                               kTail);
+  const auto& c = s.aircraft.at(0).controllers;
+  ASSERT_EQ(c.size(), 3u);
+  const LocalizationSpec& a = c[0].localization;
+  EXPECT_EQ(a.heading_setpoint, LocalizationHeadingSetpoint::CoordinatedTurn);
+  EXPECT_DOUBLE_EQ(a.model_error.mass, 1.2);
+  EXPECT_DOUBLE_EQ(a.model_error.inertia, 0.8);
+  EXPECT_DOUBLE_EQ(a.model_error.control_derivatives, 1.2);
+  EXPECT_NEAR(a.measurement_noise.sigma_rad(0), 0.1 * M_PI / 180.0, 1e-18);
+  EXPECT_EQ(a.measurement_noise.sigma_rad(1), 0.0);  // 0 allowed: that angle is noise-free
+  EXPECT_NEAR(a.measurement_noise.sigma_rad(2), 0.2 * M_PI / 180.0, 1e-18);
+  EXPECT_EQ(a.measurement_noise.seed, 7u);
+  const LocalizationSpec& b = c[1].localization;  // unnamed factors: 1 (no error); seed 0
+  EXPECT_EQ(b.heading_setpoint, LocalizationHeadingSetpoint::Hold);
+  EXPECT_DOUBLE_EQ(b.model_error.mass, 1.0);
+  EXPECT_DOUBLE_EQ(b.model_error.inertia, 1.2);
+  EXPECT_DOUBLE_EQ(b.model_error.control_derivatives, 1.0);
+  EXPECT_EQ(b.measurement_noise.sigma_rad, Eigen::Vector3d::Constant(0.001));
+  EXPECT_EQ(b.measurement_noise.seed, 0u);
+  const LocalizationSpec& d = c[2].localization;  // defaults: no error, no noise, heading held
+  EXPECT_FALSE(d.model_error.any());
+  EXPECT_FALSE(d.measurement_noise.any());
+  EXPECT_EQ(d.heading_setpoint, LocalizationHeadingSetpoint::Hold);
+}
+
 TEST(ScenarioLocalization, BadEntriesNameFileLineFieldAndReason) {
   const std::string f = "aircraft[0].controllers[0]";
   const std::string loc = kHead + "      - type: localization\n";  // the entry is line 5
@@ -137,6 +172,20 @@ TEST(ScenarioLocalization, BadEntriesNameFileLineFieldAndReason) {
                f + ".offset_deg", "unknown field"});
   c.push_back({"localization key on a sas preset", kHead + "      - {type: roll_damper, gain: 1, setpoints: []}  #<-\n" + kTail,
                f + ".setpoints", "unknown field"});
+  c.push_back({"model error factor zero", loc + "        model_error: {mass: 0}  #<-\n" + kTail,
+               f + ".model_error.mass", "between 0.1 and 10", "factor"});
+  c.push_back({"model error as percent", loc + "        model_error: {inertia: 20}  #<-\n" + kTail,
+               f + ".model_error.inertia", "between 0.1 and 10"});
+  c.push_back({"model error unknown key", loc + "        model_error: {inertias: 1.2}  #<-\n" + kTail,
+               f + ".model_error.inertias", "unknown field", "inertia"});
+  c.push_back({"noise negative sigma", loc + "        measurement_noise: {sigma_deg: [0.1, -0.1, 0.1]}  #<-\n" + kTail,
+               f + ".measurement_noise.sigma_deg[1]", "must be >= 0"});
+  c.push_back({"noise without sigma", loc + "        measurement_noise: {seed: 3}  #<-\n" + kTail,
+               f + ".measurement_noise.sigma_deg", "missing"});
+  c.push_back({"noise negative seed", loc + "        measurement_noise: {sigma_deg: 0.1, seed: -1}  #<-\n" + kTail,
+               f + ".measurement_noise.seed", ""});
+  c.push_back({"heading setpoint value", loc + "        heading_setpoint: turn  #<-\n" + kTail,
+               f + ".heading_setpoint", "turn", "coordinated_turn"});
   expect_load_errors(c);
 }
 
