@@ -28,13 +28,14 @@ aero::Controls SampledController::step(double t_s, const SignalFrame& z, const a
 }
 
 CommandSource make_command_source(PilotCommand pilot, std::vector<std::shared_ptr<SampledController>> controllers,
-                                  const Eigen::Vector3d& wind_N_m_s) {
+                                  const Eigen::Vector3d& wind_N_m_s, SignalSource signals) {
   if (controllers.empty()) {
     return [pilot = std::move(pilot)](double t, const aero::RigidBodyState&) { return pilot(t); };
   }
-  return [pilot = std::move(pilot), controllers = std::move(controllers), wind_N_m_s](
+  return [pilot = std::move(pilot), controllers = std::move(controllers), wind_N_m_s, signals = std::move(signals)](
              double t, const aero::RigidBodyState& s) {
-    const SignalFrame z = read_signals(s, wind_N_m_s);
+    const SignalFrame truth = read_signals(s, wind_N_m_s);
+    const SignalFrame z = signals ? signals(t, s, truth) : truth;
     aero::Controls u = pilot(t);
     for (const auto& c : controllers) u = c->step(t, z, u);
     return u;

@@ -15,6 +15,7 @@
 // The same object runs on the Bullet, native and linear engines through
 // AircraftChain's CommandSource (aircraft_chain.h), so a closed loop differs
 // between engines only by integration.
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -57,11 +58,19 @@ class SampledController {
   Eigen::Vector4d held_action_ = Eigen::Vector4d::Zero();
 };
 
+/// What the controllers see, from the true signals: e.g. a camera's attitude
+/// estimate in place of the true Euler angles (control/vision/attitude_sensor.h,
+/// VisionAttitudeSensor::measure). Called once per command evaluation (every
+/// engine step, also between controller samples), with non-decreasing t.
+using SignalSource =
+    std::function<SignalFrame(double t_s, const aero::RigidBodyState& s, const SignalFrame& truth)>;
+
 /// The command of one aircraft: xi = pilot(t) (trim + inputs), then each
 /// controller in order. Signals are read once per step from the state with the
-/// steady wind wind_N_m_s.
+/// steady wind wind_N_m_s, then passed through `signals` when it is set (empty:
+/// the controllers see the truth). With no controllers `signals` is not called.
 using PilotCommand = std::function<aero::Controls(double t_s)>;
 CommandSource make_command_source(PilotCommand pilot, std::vector<std::shared_ptr<SampledController>> controllers,
-                                  const Eigen::Vector3d& wind_N_m_s);
+                                  const Eigen::Vector3d& wind_N_m_s, SignalSource signals = {});
 
 }  // namespace control
