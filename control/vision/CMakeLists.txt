@@ -1,7 +1,7 @@
 # control/vision: the camera model and attitude estimation from images. The only
 # part of control/ that uses OpenCV (design.md); its own library so that
 # aerobullet_control stays OpenCV-free.
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc calib3d)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc calib3d aruco)
 file(GLOB VISION_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(aerobullet_vision ${VISION_SOURCES})
 add_library(aerobullet::vision ALIAS aerobullet_vision)

@@ -1,0 +1,233 @@
+#include "control/vision/horizon_estimator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+#include <random>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace vision {
+
+namespace {
+
+void require(bool ok, const std::string& field, const std::string& reason) {
+  if (!ok) throw std::invalid_argument("HorizonSettings." + field + ": " + reason);
+}
+
+struct Line {
+  Eigen::Vector2d n = Eigen::Vector2d::Zero();  // unit normal
+  double c = 0.0;                               // n . p + c = signed distance
+  double distance(const cv::Point2f& p) const { return n.x() * p.x + n.y() * p.y + c; }
+};
+
+// Boundary points: crossings of level t between horizontal and vertical neighbours.
+void crossings(const cv::Mat& s, double t, std::vector<cv::Point2f>& pts) {
+  const int w = s.cols, h = s.rows;
+  for (int v = 0; v < h; ++v) {
+    const uchar* row = s.ptr<uchar>(v);
+    const uchar* below = v + 1 < h ? s.ptr<uchar>(v + 1) : nullptr;
+    for (int u = 0; u < w; ++u) {
+      const double a = row[u];
+      if (u + 1 < w) {
+        const double b = row[u + 1];
+        if ((a > t) != (b > t)) pts.emplace_back(static_cast<float>(u + (t - a) / (b - a)), static_cast<float>(v));
+      }
+      if (below) {
+        const double b = below[u];
+        if ((a > t) != (b > t)) pts.emplace_back(static_cast<float>(u), static_cast<float>(v + (t - a) / (b - a)));
+      }
+    }
+  }
+}
+
+Line fit_least_squares(const std::vector<cv::Point2f>& pts) {
+  cv::Vec4f f;
+  cv::fitLine(pts, f, cv::DIST_L2, 0.0, 0.01, 0.01);
+  Line l;
+  l.n = Eigen::Vector2d(-f[1], f[0]).normalized();
+  l.c = -(l.n.x() * f[2] + l.n.y() * f[3]);
+  return l;
+}
+
+}  // namespace
+
+void HorizonSettings::validate() const {
+  require(std::isfinite(w_blue) && std::isfinite(w_green) && std::isfinite(w_red) &&
+              (w_blue != 0.0 || w_green != 0.0 || w_red != 0.0),
+          "w_blue/w_green/w_red", "the sky channel weights must be finite and not all zero");
+  require(blur_px >= 1 && blur_px % 2 == 1, "blur_px", "must be odd and >= 1");
+  require(min_class_fraction >= 0.0 && min_class_fraction < 0.5, "min_class_fraction", "must be in [0, 0.5)");
+  require(min_points >= 2, "min_points", "must be >= 2");
+  require(ransac_iterations >= 1, "ransac_iterations", "must be >= 1");
+  require(ransac_tol_px > 0.0 && std::isfinite(ransac_tol_px), "ransac_tol_px", "must be > 0 and finite");
+  require(min_inlier_fraction > 0.0 && min_inlier_fraction <= 1.0, "min_inlier_fraction", "must be in (0, 1]");
+  require(max_rms_px > 0.0 && std::isfinite(max_rms_px), "max_rms_px", "must be > 0 and finite");
+  require(min_step >= 0.0 && std::isfinite(min_step), "min_step", "must be >= 0 and finite");
+  require(max_disagreement > 0.0 && max_disagreement <= 1.0, "max_disagreement", "must be in (0, 1]");
+}
+
+HorizonFit fit_horizon(const cv::Mat& bgr, const Intrinsics& k, const HorizonSettings& settings) {
+  settings.validate();
+  k.validate();
+  if (bgr.type() != CV_8UC3)
+    throw std::invalid_argument("fit_horizon: image must be CV_8UC3 (BGR), got type " + std::to_string(bgr.type()));
+  if (bgr.cols != k.width_px || bgr.rows != k.height_px)
+    throw std::invalid_argument("fit_horizon: image is " + std::to_string(bgr.cols) + " x " +
+                                std::to_string(bgr.rows) + " px, the intrinsics say " + std::to_string(k.width_px) +
+                                " x " + std::to_string(k.height_px));
+  HorizonFit fit;
+  // 1. sky channel
+  cv::Mat s;
+  cv::transform(bgr, s, cv::Matx13f(static_cast<float>(settings.w_blue), static_cast<float>(settings.w_green),
+                                    static_cast<float>(settings.w_red)));
+  if (settings.blur_px > 1) cv::blur(s, s, cv::Size(settings.blur_px, settings.blur_px), cv::Point(-1, -1),
+                                     cv::BORDER_REPLICATE);
+  // 2. Otsu, class means
+  cv::Mat sky;
+  cv::threshold(s, sky, 0.0, 255.0, cv::THRESH_BINARY | cv::THRESH_OTSU);
+  const double n_px = static_cast<double>(s.total());
+  const double sky_fraction = cv::countNonZero(sky) / n_px;
+  if (sky_fraction < settings.min_class_fraction) {
+    fit.status = "no horizon in view: all ground";
+    return fit;
+  }
+  if (sky_fraction > 1.0 - settings.min_class_fraction) {
+    fit.status = "no horizon in view: all sky";
+    return fit;
+  }
+  const double mu_sky = cv::mean(s, sky)[0];
+  const double mu_ground = cv::mean(s, ~sky)[0];
+  const double t = 0.5 * (mu_sky + mu_ground);
+  // 3. boundary points
+  std::vector<cv::Point2f> pts;
+  pts.reserve(static_cast<size_t>(2 * (s.cols + s.rows)));
+  crossings(s, t, pts);
+  fit.points = static_cast<int>(pts.size());
+  if (fit.points < settings.min_points) {
+    fit.status = "no horizon in view: " + std::to_string(fit.points) + " boundary points < " +
+                 std::to_string(settings.min_points);
+    return fit;
+  }
+  // 4. RANSAC, then least squares on the inliers (twice: the refined line's inliers)
+  std::mt19937 rng(settings.seed);
+  std::uniform_int_distribution<size_t> pick(0, pts.size() - 1);
+  const double min_sep2 = 0.01 * (s.cols * s.cols + s.rows * s.rows);  // pairs >= 10% of the diagonal apart
+  Line best;
+  int best_count = -1;
+  for (int it = 0; it < settings.ransac_iterations; ++it) {
+    const cv::Point2f a = pts[pick(rng)], b = pts[pick(rng)];
+    const Eigen::Vector2d d(b.x - a.x, b.y - a.y);
+    if (d.squaredNorm() < min_sep2) continue;
+    Line l;
+    l.n = Eigen::Vector2d(-d.y(), d.x()).normalized();
+    l.c = -(l.n.x() * a.x + l.n.y() * a.y);
+    int count = 0;
+    for (const auto& p : pts) count += std::abs(l.distance(p)) < settings.ransac_tol_px;
+    if (count > best_count) {
+      best_count = count;
+      best = l;
+    }
+  }
+  std::vector<cv::Point2f> in;
+  Line line = best;
+  for (int pass = 0; pass < 2 && best_count > 1; ++pass) {
+    in.clear();
+    for (const auto& p : pts)
+      if (std::abs(line.distance(p)) < settings.ransac_tol_px) in.push_back(p);
+    if (in.size() < 2) break;
+    line = fit_least_squares(in);
+  }
+  fit.inliers = static_cast<int>(in.size());
+  if (fit.inliers < 2 || fit.inliers < settings.min_inlier_fraction * fit.points) {
+    fit.status = "horizon fit residual too large: " + std::to_string(fit.inliers) + " of " +
+                 std::to_string(fit.points) + " boundary points on one line";
+    return fit;
+  }
+  double ss = 0.0;
+  for (const auto& p : in) ss += line.distance(p) * line.distance(p);
+  fit.rms_px = std::sqrt(ss / fit.inliers);
+  if (fit.rms_px > settings.max_rms_px) {
+    fit.status = "horizon fit residual too large: rms " + std::to_string(fit.rms_px) + " px";
+    return fit;
+  }
+  // 6. orientation (ground side positive) and agreement with the mask on a grid
+  const int step_px = 8;
+  long grid = 0, sky_on_positive = 0, ground_on_negative = 0;
+  for (int v = step_px / 2; v < s.rows; v += step_px) {
+    const uchar* m = sky.ptr<uchar>(v);
+    for (int u = step_px / 2; u < s.cols; u += step_px) {
+      const double dist = line.distance(cv::Point2f(static_cast<float>(u), static_cast<float>(v)));
+      if (std::abs(dist) < 2.0) continue;
+      ++grid;
+      const bool is_sky = m[u] != 0;
+      if (dist > 0 && is_sky) ++sky_on_positive;
+      if (dist < 0 && !is_sky) ++ground_on_negative;
+    }
+  }
+  // with the present sign, wrong = sky on + and ground on -; with the other sign the rest
+  long wrong = sky_on_positive + ground_on_negative;
+  if (wrong > grid - wrong) {
+    line.n = -line.n;
+    line.c = -line.c;
+    wrong = grid - wrong;
+  }
+  fit.disagreement = grid > 0 ? static_cast<double>(wrong) / grid : 1.0;
+  // the step of s across the line: sky side (n points to the ground) minus ground side
+  double step_sum = 0.0;
+  int step_n = 0;
+  for (const auto& p : in) {
+    const int us = cvRound(p.x - 4.0 * line.n.x()), vs = cvRound(p.y - 4.0 * line.n.y());
+    const int ug = cvRound(p.x + 4.0 * line.n.x()), vg = cvRound(p.y + 4.0 * line.n.y());
+    if (us < 0 || vs < 0 || ug < 0 || vg < 0 || us >= s.cols || ug >= s.cols || vs >= s.rows || vg >= s.rows)
+      continue;
+    step_sum += static_cast<double>(s.at<uchar>(vs, us)) - static_cast<double>(s.at<uchar>(vg, ug));
+    ++step_n;
+  }
+  fit.step = step_n > 0 ? step_sum / step_n : 0.0;
+  fit.l = Eigen::Vector3d(line.n.x(), line.n.y(), line.c);
+  if (fit.step < settings.min_step) {
+    fit.status = "no horizon in view: no sky/ground edge along the line (step " + std::to_string(fit.step) + " < " +
+                 std::to_string(settings.min_step) + ")";
+    return fit;
+  }
+  if (fit.disagreement > settings.max_disagreement) {
+    fit.status = "no horizon in view: segmentation disagrees with the line on " +
+                 std::to_string(100.0 * fit.disagreement) + " % of the image";
+    return fit;
+  }
+  fit.found = true;
+  fit.quality = std::clamp(static_cast<double>(fit.inliers) / fit.points *
+                               (1.0 - fit.disagreement / settings.max_disagreement),
+                           0.0, 1.0);
+  fit.status = "ok: horizon, " + std::to_string(fit.inliers) + " of " + std::to_string(fit.points) +
+               " points, rms " + std::to_string(fit.rms_px) + " px";
+  return fit;
+}
+
+Eigen::Vector2d roll_pitch_from_horizon(const Eigen::Vector3d& l, const Intrinsics& k, const CameraMount& mount) {
+  if (!l.allFinite() || l.norm() == 0.0)
+    throw std::invalid_argument("roll_pitch_from_horizon: the line l must be finite and non-zero");
+  const Eigen::Vector3d n_C = (k.K().transpose() * l).normalized();  // down, in C
+  const Eigen::Vector3d d_B = mount.R_BC * n_C;                       // down, in B
+  const double theta = std::asin(std::clamp(-d_B.x(), -1.0, 1.0));
+  const double phi = std::atan2(d_B.y(), d_B.z());
+  return {phi, theta};
+}
+
+AttitudeEstimate estimate_from_horizon(const cv::Mat& bgr, const Intrinsics& k, const CameraMount& mount,
+                                       const HorizonSettings& settings) {
+  const HorizonFit fit = fit_horizon(bgr, k, settings);
+  AttitudeEstimate e;
+  e.status = fit.status;
+  if (!fit.found) return e;
+  const Eigen::Vector2d pt = roll_pitch_from_horizon(fit.l, k, mount);
+  e.attitude_valid = true;
+  e.phi_rad = pt.x();
+  e.theta_rad = pt.y();
+  e.quality = fit.quality;
+  return e;
+}
+
+}  // namespace vision

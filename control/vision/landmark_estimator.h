@@ -1,0 +1,84 @@
+#pragma once
+// Full attitude (with heading) and position from known ground markers in one
+// BGR image (issue 6, "Estimation").
+//
+// 1. Detection: ArUco markers of DICT_4X4_50 (cv::aruco::detectMarkers,
+//    Garrido-Jurado et al., Pattern Recognition 47(6), 2014), corners refined to
+//    sub-pixel (CORNER_REFINE_SUBPIX); ids not in the known list are ignored.
+// 2. Pose: cv::solvePnP on all corners of the known markers seen, object points
+//    their N coordinates (GroundMarker::corners_N_m(), ArUco's corner order),
+//    shifted by their centroid p_ref for conditioning. All points are coplanar:
+//    SOLVEPNP_IPPE (Collins & Bartoli, IJCV 109(3), 2014; the better of its two
+//    planar solutions by reprojection error), then Levenberg-Marquardt refinement
+//    (cv::solvePnPRefineLM). It gives x_C = R_CN (p_N - p_ref) + t_C, so
+//        R_NC = R_CN^T,  c_N = p_ref - R_NC t_C           (the lens centre)
+//        R_NB = R_NC R_BC^T,  p_N(body) = c_N - R_NB r_B  (inverting camera_pose()).
+//    Euler angles: aero::euler_from_quaternion(R_NB) (3-2-1). Near gimbal lock
+//    (theta -> +-90 deg) phi and psi are individually ill-conditioned (only
+//    psi -+ phi is determined); at |sin theta| >= 1 - 1e-12 phi is set to 0 and
+//    psi carries the rotation (aero/rotation.h). An aircraft looking at the ground
+//    with a forward camera is far from there; nothing else is special-cased.
+// 3. Quality: reprojection RMS e over all corners used:
+//        quality = 1 - e / max_reprojection_px  (in (0, 1]);
+//    e > max_reprojection_px is not valid ("reprojection error too large").
+//    Fewer than min_markers known markers seen is not valid ("0 markers < 1 needed").
+// Conditioning: one marker of side s at range d fixes its plane's tilt only to
+// about (1 px / f) (d / s) rad; several markers spread over the view are much
+// better conditioned (the tests measure both).
+#include <array>
+#include <memory>
+#include <opencv2/core.hpp>
+#include <vector>
+
+#include "control/vision/attitude_estimate.h"
+#include "control/vision/ground_marker.h"
+#include "control/vision/pinhole_camera.h"
+
+namespace vision {
+
+struct LandmarkSettings {
+  int min_markers = 1;                 ///< known markers needed (>= 1; one marker gives 4 corners)
+  double max_reprojection_px = 2.0;    ///< reprojection RMS above which the pose is rejected (> 0)
+  bool refine_corners = true;          ///< sub-pixel corner refinement (slower, more precise)
+
+  /// Throws std::invalid_argument naming the bad field.
+  void validate() const;
+};
+
+/// A detected marker's corners in pixels, ArUco's order (as corners_N_m()).
+struct MarkerDetection {
+  int id = 0;
+  std::array<Eigen::Vector2d, 4> corners_px;
+};
+
+class LandmarkEstimator {
+ public:
+  /// Throws std::invalid_argument for bad intrinsics or settings, a marker id
+  /// outside 0..49 or repeated, a size <= 0, or a marker whose centre is not on
+  /// the ground plane (|center down - ground_down_m| > 1e-6 m).
+  LandmarkEstimator(Intrinsics k, CameraMount mount, std::vector<GroundMarker> markers, double ground_down_m,
+                    LandmarkSettings settings = {});
+  ~LandmarkEstimator();
+  LandmarkEstimator(LandmarkEstimator&&) noexcept;
+  LandmarkEstimator& operator=(LandmarkEstimator&&) noexcept;
+
+  /// The known markers found in a CV_8UC3 BGR image of the intrinsics' size
+  /// (throws std::invalid_argument for another type or size).
+  std::vector<MarkerDetection> detect(const cv::Mat& bgr) const;
+  /// Steps 1-3: attitude, heading and position all valid, or none (status says why).
+  AttitudeEstimate estimate(const cv::Mat& bgr) const;
+  /// Step 2-3 on given detections (for tests: the pose from exact corners).
+  AttitudeEstimate estimate_from_detections(const std::vector<MarkerDetection>& detections) const;
+
+  const std::vector<GroundMarker>& markers() const { return markers_; }
+
+ private:
+  struct Detector;
+  Intrinsics k_;
+  CameraMount mount_;
+  std::vector<GroundMarker> markers_;
+  LandmarkSettings settings_;
+  std::unique_ptr<Detector> detector_;
+};
+
+}  // namespace vision
