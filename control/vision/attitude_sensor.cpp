@@ -1,5 +1,6 @@
 #include "control/vision/attitude_sensor.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -88,11 +89,26 @@ AttitudeEstimate VisionAttitudeSensor::estimate(const cv::Mat& bgr) const {
     case EstimatorKind::Horizon: return estimate_from_horizon(bgr, k_, mount_, settings_.horizon);
     case EstimatorKind::Landmarks: return landmarks_->estimate(bgr);
     case EstimatorKind::Combined: {
-      AttitudeEstimate e = landmarks_->estimate(bgr);
-      if (e.attitude_valid) return e;
+      const auto detections = landmarks_->detect(bgr);
+      AttitudeEstimate e = landmarks_->estimate_from_detections(detections);
       AttitudeEstimate h = estimate_from_horizon(bgr, k_, mount_, settings_.horizon);
-      h.status = "landmarks: " + e.status + "; horizon: " + h.status;
-      return h;
+      if (!e.attitude_valid) {
+        h.status = "landmarks: " + e.status + "; horizon: " + h.status;
+        return h;
+      }
+      if (!h.attitude_valid) {
+        e.status = "landmarks: " + e.status + "; horizon: " + h.status;
+        return e;
+      }
+      // both: roll and pitch from the horizon, heading from the landmarks, position re-solved
+      const Eigen::Matrix3d R_NB =
+          aero::quaternion_from_euler({h.phi_rad, h.theta_rad, e.psi_rad}).toRotationMatrix();
+      if (const auto p = landmarks_->position_given_attitude(detections, R_NB)) e.p_N_m = *p;
+      e.phi_rad = h.phi_rad;
+      e.theta_rad = h.theta_rad;
+      e.quality = std::min(e.quality, h.quality);
+      e.status = "landmarks: " + e.status + "; horizon: " + h.status + "; roll and pitch from the horizon";
+      return e;
     }
   }
   return {};

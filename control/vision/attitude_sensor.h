@@ -33,7 +33,12 @@
 //   (an ideal compass) and the heading channel is never lost.
 // Estimators: Horizon (horizon_estimator.h), Landmarks (landmark_estimator.h),
 //   Combined: landmarks when they give a valid estimate, else the horizon (roll
-//   and pitch only; status then names both).
+//   and pitch only; status then names both). When both are valid, roll and
+//   pitch come from the horizon (a line across the whole image is better
+//   conditioned than markers tens of pixels wide: in the tests 0.07 deg against
+//   0.3 deg for two 30 m markers at 150-200 m), heading from the landmarks, and
+//   the position is re-solved for that attitude
+//   (LandmarkEstimator::position_given_attitude); quality = min of the two.
 #include <deque>
 #include <functional>
 #include <opencv2/core.hpp>

@@ -51,6 +51,26 @@ Line fit_least_squares(const std::vector<cv::Point2f>& pts) {
   return l;
 }
 
+// Length of the part of the line inside the image [-0.5, w - 0.5] x [-0.5, h - 0.5].
+double chord_length(const Line& l, int w, int h) {
+  std::vector<Eigen::Vector2d> hits;
+  const double u0 = -0.5, u1 = w - 0.5, v0 = -0.5, v1 = h - 0.5;
+  if (std::abs(l.n.y()) > 1e-12)
+    for (double u : {u0, u1}) {
+      const double v = -(l.n.x() * u + l.c) / l.n.y();
+      if (v >= v0 && v <= v1) hits.emplace_back(u, v);
+    }
+  if (std::abs(l.n.x()) > 1e-12)
+    for (double v : {v0, v1}) {
+      const double u = -(l.n.y() * v + l.c) / l.n.x();
+      if (u >= u0 && u <= u1) hits.emplace_back(u, v);
+    }
+  double len = 0.0;
+  for (const auto& a : hits)
+    for (const auto& b : hits) len = std::max(len, (a - b).norm());
+  return len;
+}
+
 }  // namespace
 
 void HorizonSettings::validate() const {
@@ -62,7 +82,7 @@ void HorizonSettings::validate() const {
   require(min_points >= 2, "min_points", "must be >= 2");
   require(ransac_iterations >= 1, "ransac_iterations", "must be >= 1");
   require(ransac_tol_px > 0.0 && std::isfinite(ransac_tol_px), "ransac_tol_px", "must be > 0 and finite");
-  require(min_inlier_fraction > 0.0 && min_inlier_fraction <= 1.0, "min_inlier_fraction", "must be in (0, 1]");
+  require(min_coverage > 0.0 && std::isfinite(min_coverage), "min_coverage", "must be > 0 and finite");
   require(max_rms_px > 0.0 && std::isfinite(max_rms_px), "max_rms_px", "must be > 0 and finite");
   require(min_step >= 0.0 && std::isfinite(min_step), "min_step", "must be >= 0 and finite");
   require(max_disagreement > 0.0 && max_disagreement <= 1.0, "max_disagreement", "must be in (0, 1]");
@@ -140,9 +160,12 @@ HorizonFit fit_horizon(const cv::Mat& bgr, const Intrinsics& k, const HorizonSet
     line = fit_least_squares(in);
   }
   fit.inliers = static_cast<int>(in.size());
-  if (fit.inliers < 2 || fit.inliers < settings.min_inlier_fraction * fit.points) {
+  const double chord = chord_length(line, s.cols, s.rows);
+  fit.coverage = chord > 0.0 ? fit.inliers / chord : 0.0;
+  if (fit.inliers < settings.min_points || fit.coverage < settings.min_coverage) {
     fit.status = "horizon fit residual too large: " + std::to_string(fit.inliers) + " of " +
-                 std::to_string(fit.points) + " boundary points on one line";
+                 std::to_string(fit.points) + " boundary points on a line of " + std::to_string(chord) +
+                 " px in view";
     return fit;
   }
   double ss = 0.0;
@@ -198,9 +221,8 @@ HorizonFit fit_horizon(const cv::Mat& bgr, const Intrinsics& k, const HorizonSet
     return fit;
   }
   fit.found = true;
-  fit.quality = std::clamp(static_cast<double>(fit.inliers) / fit.points *
-                               (1.0 - fit.disagreement / settings.max_disagreement),
-                           0.0, 1.0);
+  fit.quality = std::clamp(std::min(1.0, fit.coverage) * (1.0 - fit.disagreement / settings.max_disagreement), 0.0,
+                           1.0);
   fit.status = "ok: horizon, " + std::to_string(fit.inliers) + " of " + std::to_string(fit.points) +
                " points, rms " + std::to_string(fit.rms_px) + " px";
   return fit;

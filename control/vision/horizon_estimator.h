@@ -30,14 +30,17 @@
 //    (f = 554 px), 1 px is 0.10 deg.
 // 6. No garbage (attitude_valid = false and status says why): sky or ground
 //    under min_class_fraction of the pixels ("no horizon in view: all sky" /
-//    "all ground"); fewer than min_points boundary points; RANSAC inliers under
-//    min_inlier_fraction or inlier RMS distance over max_rms_px ("horizon fit
-//    residual too large"); the mean step of s across the line (s at 4 px on the
+//    "all ground"); fewer than min_points boundary points; a line supported along
+//    less than its visible length (coverage = inliers / chord px < min_coverage:
+//    a true horizon gives >= 1 crossing per px of chord, from the row or the
+//    column scans; ground clutter such as white markers adds outliers, not
+//    support) or an inlier RMS distance over max_rms_px ("horizon fit residual
+//    too large"); the mean step of s across the line (s at 4 px on the
 //    sky side minus 4 px on the ground side, over the inliers) under min_step
 //    ("no sky/ground edge along the line"; rejects a smooth sky gradient); more
 //    than max_disagreement of a pixel grid classified by the mask on the other
 //    side of the line than the line says ("segmentation disagrees with the line").
-// Quality: inlier fraction x (1 - disagreement / max_disagreement), in [0, 1].
+// Quality: min(1, coverage) x (1 - disagreement / max_disagreement), in [0, 1].
 #include <opencv2/core.hpp>
 
 #include "control/vision/attitude_estimate.h"
@@ -52,7 +55,7 @@ struct HorizonSettings {
   int min_points = 20;                ///< boundary points needed
   int ransac_iterations = 64;
   double ransac_tol_px = 2.0;
-  double min_inlier_fraction = 0.5;   ///< of the boundary points
+  double min_coverage = 0.5;          ///< inliers per pixel of the line's chord in the image
   double max_rms_px = 1.5;            ///< inlier RMS distance to the fitted line
   double min_step = 30.0;             ///< sky minus ground level across the line (channel units, 0..255 scale)
   double max_disagreement = 0.08;     ///< fraction of grid pixels on the wrong side
@@ -67,6 +70,7 @@ struct HorizonFit {
   bool found = false;
   Eigen::Vector3d l = Eigen::Vector3d::Zero();  ///< l . [u v 1] > 0 on the ground side, |(l0, l1)| = 1
   int points = 0, inliers = 0;
+  double coverage = 0.0;  ///< inliers per pixel of the line's visible chord
   double rms_px = 0.0, step = 0.0, disagreement = 0.0, quality = 0.0;
   std::string status;
 };

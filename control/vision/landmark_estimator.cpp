@@ -1,5 +1,6 @@
 #include "control/vision/landmark_estimator.h"
 
+#include <Eigen/Cholesky>
 #include <cmath>
 #include <opencv2/aruco.hpp>
 #include <opencv2/calib3d.hpp>
@@ -22,6 +23,7 @@ void LandmarkSettings::validate() const {
   if (min_markers < 1) throw std::invalid_argument("LandmarkSettings.min_markers: must be >= 1");
   if (!(max_reprojection_px > 0.0 && std::isfinite(max_reprojection_px)))
     throw std::invalid_argument("LandmarkSettings.max_reprojection_px: must be > 0 and finite");
+  if (corner_window_px < 1) throw std::invalid_argument("LandmarkSettings.corner_window_px: must be >= 1");
 }
 
 LandmarkEstimator::LandmarkEstimator(Intrinsics k, CameraMount mount, std::vector<GroundMarker> markers,
@@ -45,7 +47,10 @@ LandmarkEstimator::LandmarkEstimator(Intrinsics k, CameraMount mount, std::vecto
   detector_ = std::make_unique<Detector>();
   detector_->dictionary = cv::aruco::getPredefinedDictionary(cv::aruco::DICT_4X4_50);
   detector_->parameters = cv::aruco::DetectorParameters::create();
-  if (settings_.refine_corners) detector_->parameters->cornerRefinementMethod = cv::aruco::CORNER_REFINE_SUBPIX;
+  if (settings_.refine_corners) {
+    detector_->parameters->cornerRefinementMethod = cv::aruco::CORNER_REFINE_SUBPIX;
+    detector_->parameters->cornerRefinementWinSize = settings_.corner_window_px;
+  }
 }
 
 LandmarkEstimator::~LandmarkEstimator() = default;
@@ -144,6 +149,32 @@ AttitudeEstimate LandmarkEstimator::estimate_from_detections(const std::vector<M
   e.status = "ok: landmarks, " + std::to_string(n_markers) + " markers, reprojection rms " + std::to_string(rms) +
              " px";
   return e;
+}
+
+std::optional<Eigen::Vector3d> LandmarkEstimator::position_given_attitude(
+    const std::vector<MarkerDetection>& detections, const Eigen::Matrix3d& R_NB) const {
+  const Eigen::Matrix3d R_NC = R_NB * mount_.R_BC;
+  const Eigen::Matrix3d K_inv = k_.K().inverse();
+  Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d b = Eigen::Vector3d::Zero();
+  int n = 0;
+  for (const auto& d : detections) {
+    const GroundMarker* m = nullptr;
+    for (const auto& g : markers_)
+      if (g.id == d.id) m = &g;
+    if (!m) continue;
+    const auto c_N = m->corners_N_m();
+    for (int c = 0; c < 4; ++c) {
+      const Eigen::Vector3d r = (R_NC * K_inv * Eigen::Vector3d(d.corners_px[c].x(), d.corners_px[c].y(), 1.0)).normalized();
+      const Eigen::Matrix3d P = Eigen::Matrix3d::Identity() - r * r.transpose();
+      A += P;
+      b += P * c_N[c];
+      ++n;
+    }
+  }
+  if (n < 2) return std::nullopt;
+  const Eigen::Vector3d c = A.ldlt().solve(b);
+  return c - R_NB * mount_.r_B_m;
 }
 
 AttitudeEstimate LandmarkEstimator::estimate(const cv::Mat& bgr) const {

@@ -4,7 +4,7 @@
 //
 // 1. Detection: ArUco markers of DICT_4X4_50 (cv::aruco::detectMarkers,
 //    Garrido-Jurado et al., Pattern Recognition 47(6), 2014), corners refined to
-//    sub-pixel (CORNER_REFINE_SUBPIX); ids not in the known list are ignored.
+//    sub-pixel (CORNER_REFINE_SUBPIX, window corner_window_px); ids not in the known list are ignored.
 // 2. Pose: cv::solvePnP on all corners of the known markers seen, object points
 //    their N coordinates (GroundMarker::corners_N_m(), ArUco's corner order),
 //    shifted by their centroid p_ref for conditioning. All points are coplanar:
@@ -27,6 +27,7 @@
 // better conditioned (the tests measure both).
 #include <array>
 #include <memory>
+#include <optional>
 #include <opencv2/core.hpp>
 #include <vector>
 
@@ -40,6 +41,10 @@ struct LandmarkSettings {
   int min_markers = 1;                 ///< known markers needed (>= 1; one marker gives 4 corners)
   double max_reprojection_px = 2.0;    ///< reprojection RMS above which the pose is rejected (> 0)
   bool refine_corners = true;          ///< sub-pixel corner refinement (slower, more precise)
+  /// Half-side of cv::cornerSubPix's window (cornerRefinementWinSize, >= 1). ArUco's
+  /// default 5 (an 11 px window) reaches the inner bits of a marker under ~50 px and
+  /// biases its corners by up to 2 px; 3 measured best on the test grid.
+  int corner_window_px = 3;
 
   /// Throws std::invalid_argument naming the bad field.
   void validate() const;
@@ -69,6 +74,16 @@ class LandmarkEstimator {
   AttitudeEstimate estimate(const cv::Mat& bgr) const;
   /// Step 2-3 on given detections (for tests: the pose from exact corners).
   AttitudeEstimate estimate_from_detections(const std::vector<MarkerDetection>& detections) const;
+
+  /// The body position for a known attitude R_NB from the detected corners: each
+  /// corner i of known N position P_i lies on the ray c + lambda_i r_i,
+  /// r_i = R_NC K^-1 [u v 1]^T / |.|, R_NC = R_NB R_BC; the lens centre c minimizes
+  /// sum_i |(I - r_i r_i^T)(P_i - c)|^2 (the perpendicular distances to the rays),
+  ///   c = [sum_i (I - r_i r_i^T)]^-1 sum_i (I - r_i r_i^T) P_i   (linear least squares),
+  /// and p_N = c - R_NB r_B. Used by the combined estimator with the horizon's roll
+  /// and pitch. Returns nullopt for fewer than 2 corners of known markers.
+  std::optional<Eigen::Vector3d> position_given_attitude(const std::vector<MarkerDetection>& detections,
+                                                         const Eigen::Matrix3d& R_NB) const;
 
   const std::vector<GroundMarker>& markers() const { return markers_; }
 
