@@ -1,6 +1,7 @@
 #include "control/vision/horizon_estimator.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <random>
@@ -22,24 +23,61 @@ struct Line {
   double distance(const cv::Point2f& p) const { return n.x() * p.x + n.y() * p.y + c; }
 };
 
-// Boundary points: crossings of level t between horizontal and vertical neighbours.
-void crossings(const cv::Mat& s, double t, std::vector<cv::Point2f>& pts) {
+// Boundary points: crossings of level t between horizontal and vertical neighbours,
+// found with whole-image (SIMD) operations: above = s > t, XOR of neighbours, non-zeros.
+void crossings(const cv::Mat& s, const cv::Mat& above, double t, std::vector<cv::Point2f>& pts) {
   const int w = s.cols, h = s.rows;
-  for (int v = 0; v < h; ++v) {
+  cv::Mat diff;
+  std::vector<cv::Point> nz;
+  cv::bitwise_xor(above.colRange(0, w - 1), above.colRange(1, w), diff);
+  cv::findNonZero(diff, nz);
+  for (const auto& p : nz) {
+    const double a = s.at<uchar>(p.y, p.x), b = s.at<uchar>(p.y, p.x + 1);
+    pts.emplace_back(static_cast<float>(p.x + (t - a) / (b - a)), static_cast<float>(p.y));
+  }
+  nz.clear();
+  cv::bitwise_xor(above.rowRange(0, h - 1), above.rowRange(1, h), diff);
+  cv::findNonZero(diff, nz);
+  for (const auto& p : nz) {
+    const double a = s.at<uchar>(p.y, p.x), b = s.at<uchar>(p.y + 1, p.x);
+    pts.emplace_back(static_cast<float>(p.x), static_cast<float>(p.y + (t - a) / (b - a)));
+  }
+}
+
+// Otsu's threshold on the 256-bin histogram (Otsu 1979: the k maximizing the
+// between-class variance w0 w1 (mu1 - mu0)^2), with the class weights and means.
+struct Otsu {
+  double sky_fraction = 0.0, mu_ground = 0.0, mu_sky = 0.0;
+};
+Otsu otsu(const cv::Mat& s) {
+  std::array<double, 256> hist{};
+  // on every second row and column: the classes' weights and means, not the pixels, matter
+  double n = 0.0;
+  for (int v = 0; v < s.rows; v += 2) {
     const uchar* row = s.ptr<uchar>(v);
-    const uchar* below = v + 1 < h ? s.ptr<uchar>(v + 1) : nullptr;
-    for (int u = 0; u < w; ++u) {
-      const double a = row[u];
-      if (u + 1 < w) {
-        const double b = row[u + 1];
-        if ((a > t) != (b > t)) pts.emplace_back(static_cast<float>(u + (t - a) / (b - a)), static_cast<float>(v));
-      }
-      if (below) {
-        const double b = below[u];
-        if ((a > t) != (b > t)) pts.emplace_back(static_cast<float>(u), static_cast<float>(v + (t - a) / (b - a)));
-      }
+    for (int u = 0; u < s.cols; u += 2) hist[row[u]] += 1.0;
+  }
+  for (double c : hist) n += c;
+  double total = 0.0;
+  for (int i = 0; i < 256; ++i) total += i * hist[i];
+  double w0 = 0.0, sum0 = 0.0, best = -1.0;
+  Otsu o;
+  for (int k = 0; k < 255; ++k) {
+    w0 += hist[k];
+    sum0 += k * hist[k];
+    const double w1 = n - w0;
+    if (w0 == 0.0 || w1 == 0.0) continue;
+    const double m0 = sum0 / w0, m1 = (total - sum0) / w1;
+    const double between = w0 * w1 * (m1 - m0) * (m1 - m0);
+    if (between > best) {
+      best = between;
+      o.sky_fraction = w1 / n;
+      o.mu_ground = m0;
+      o.mu_sky = m1;
     }
   }
+  if (best < 0.0) o.sky_fraction = -1.0;  // one grey level only
+  return o;
 }
 
 Line fit_least_squares(const std::vector<cv::Point2f>& pts) {
@@ -100,30 +138,35 @@ HorizonFit fit_horizon(const cv::Mat& bgr, const Intrinsics& k, const HorizonSet
   HorizonFit fit;
   // 1. sky channel
   cv::Mat s;
-  cv::transform(bgr, s, cv::Matx13f(static_cast<float>(settings.w_blue), static_cast<float>(settings.w_green),
-                                    static_cast<float>(settings.w_red)));
-  if (settings.blur_px > 1) cv::blur(s, s, cv::Size(settings.blur_px, settings.blur_px), cv::Point(-1, -1),
-                                     cv::BORDER_REPLICATE);
+  if (settings.w_blue == 1.0 && settings.w_green == 0.0 && settings.w_red == 0.0) {
+    cv::extractChannel(bgr, s, 0);
+  } else {
+    cv::transform(bgr, s, cv::Matx13f(static_cast<float>(settings.w_blue), static_cast<float>(settings.w_green),
+                                      static_cast<float>(settings.w_red)));
+  }
+  if (settings.blur_px > 1)
+    cv::blur(s, s, cv::Size(settings.blur_px, settings.blur_px), cv::Point(-1, -1), cv::BORDER_REPLICATE);
   // 2. Otsu, class means
-  cv::Mat sky;
-  cv::threshold(s, sky, 0.0, 255.0, cv::THRESH_BINARY | cv::THRESH_OTSU);
-  const double n_px = static_cast<double>(s.total());
-  const double sky_fraction = cv::countNonZero(sky) / n_px;
-  if (sky_fraction < settings.min_class_fraction) {
+  const Otsu o = otsu(s);
+  if (o.sky_fraction < 0.0) {
+    fit.status = "no horizon in view: a uniform image (all sky or all ground)";
+    return fit;
+  }
+  if (o.sky_fraction < settings.min_class_fraction) {
     fit.status = "no horizon in view: all ground";
     return fit;
   }
-  if (sky_fraction > 1.0 - settings.min_class_fraction) {
+  if (o.sky_fraction > 1.0 - settings.min_class_fraction) {
     fit.status = "no horizon in view: all sky";
     return fit;
   }
-  const double mu_sky = cv::mean(s, sky)[0];
-  const double mu_ground = cv::mean(s, ~sky)[0];
-  const double t = 0.5 * (mu_sky + mu_ground);
+  const double t = 0.5 * (o.mu_sky + o.mu_ground);
+  cv::Mat sky;  // 255 where s > t: the sky side of the boundary level
+  cv::compare(s, cv::Scalar(t), sky, cv::CMP_GT);
   // 3. boundary points
   std::vector<cv::Point2f> pts;
   pts.reserve(static_cast<size_t>(2 * (s.cols + s.rows)));
-  crossings(s, t, pts);
+  crossings(s, sky, t, pts);
   fit.points = static_cast<int>(pts.size());
   if (fit.points < settings.min_points) {
     fit.status = "no horizon in view: " + std::to_string(fit.points) + " boundary points < " +

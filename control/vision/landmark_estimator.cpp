@@ -24,6 +24,8 @@ void LandmarkSettings::validate() const {
   if (!(max_reprojection_px > 0.0 && std::isfinite(max_reprojection_px)))
     throw std::invalid_argument("LandmarkSettings.max_reprojection_px: must be > 0 and finite");
   if (corner_window_px < 1) throw std::invalid_argument("LandmarkSettings.corner_window_px: must be >= 1");
+  if (threshold_window_px < 3 || threshold_window_px % 2 == 0)
+    throw std::invalid_argument("LandmarkSettings.threshold_window_px: must be odd and >= 3");
 }
 
 LandmarkEstimator::LandmarkEstimator(Intrinsics k, CameraMount mount, std::vector<GroundMarker> markers,
@@ -47,6 +49,8 @@ LandmarkEstimator::LandmarkEstimator(Intrinsics k, CameraMount mount, std::vecto
   detector_ = std::make_unique<Detector>();
   detector_->dictionary = cv::aruco::getPredefinedDictionary(cv::aruco::DICT_4X4_50);
   detector_->parameters = cv::aruco::DetectorParameters::create();
+  detector_->parameters->adaptiveThreshWinSizeMin = settings_.threshold_window_px;
+  detector_->parameters->adaptiveThreshWinSizeMax = settings_.threshold_window_px;
   if (settings_.refine_corners) {
     detector_->parameters->cornerRefinementMethod = cv::aruco::CORNER_REFINE_SUBPIX;
     detector_->parameters->cornerRefinementWinSize = settings_.corner_window_px;

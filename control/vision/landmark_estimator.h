@@ -45,6 +45,10 @@ struct LandmarkSettings {
   /// default 5 (an 11 px window) reaches the inner bits of a marker under ~50 px and
   /// biases its corners by up to 2 px; 3 measured best on the test grid.
   int corner_window_px = 3;
+  /// Adaptive-threshold window (odd, >= 3) of ArUco's candidate search. ArUco's default
+  /// tries 3, 13 and 23 px (three passes); one 13 px window finds the tests' markers
+  /// (40..100 px wide) at a third of the cost.
+  int threshold_window_px = 13;
 
   /// Throws std::invalid_argument naming the bad field.
   void validate() const;

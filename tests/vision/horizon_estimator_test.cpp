@@ -58,7 +58,8 @@ struct GridStats {
   int n = 0, out_of_view = 0;
 };
 
-GridStats run_grid(double noise_sigma, double bound_scale, const vision::CameraMount& mount = {}) {
+GridStats run_grid(double noise_sigma, double bound_scale, const vision::CameraMount& mount = {},
+                   const vision::HorizonSettings& hs = {}) {
   const vision::test::SyntheticScene scene;
   GridStats g;
   unsigned seed = 7;
@@ -69,7 +70,7 @@ GridStats run_grid(double noise_sigma, double bound_scale, const vision::CameraM
         const auto pose = vision::camera_pose(state_at(phi, theta, psi), mount);
         cv::Mat img = vision::test::render_view(kCam, pose, scene);
         if (noise_sigma > 0.0) vision::test::add_gaussian_noise(img, noise_sigma, seed++);
-        const auto e = vision::estimate_from_horizon(img, kCam, mount);
+        const auto e = vision::estimate_from_horizon(img, kCam, mount, hs);
         const double L = chord_px(vision::horizon_line(kCam, pose), kCam);
         if (L == 0.0) {  // the true horizon is out of view: must be flagged
           EXPECT_FALSE(e.attitude_valid) << e.status << " at phi " << phi_deg << " theta " << theta_deg;
@@ -92,8 +93,8 @@ GridStats run_grid(double noise_sigma, double bound_scale, const vision::CameraM
       }
     }
   }
-  std::printf("[ grid noise %.0f ] %d frames out of view (flagged), %d estimated: phi max %.4f deg rms %.4f deg; theta max %.4f deg rms %.4f deg\n",
-              noise_sigma, g.out_of_view, g.n, g.max_phi / kDeg, std::sqrt(g.ss_phi / g.n) / kDeg, g.max_theta / kDeg,
+  std::printf("[ grid noise %.0f blur %d ] %d frames out of view (flagged), %d estimated: phi max %.4f deg rms %.4f deg; theta max %.4f deg rms %.4f deg\n",
+              noise_sigma, hs.blur_px, g.out_of_view, g.n, g.max_phi / kDeg, std::sqrt(g.ss_phi / g.n) / kDeg, g.max_theta / kDeg,
               std::sqrt(g.ss_theta / g.n) / kDeg);
   return g;
 }
@@ -123,10 +124,14 @@ TEST(HorizonEstimator, GridOfAttitudesWithinTheQuantizationBound) {
 }
 
 TEST(HorizonEstimator, GridWithGaussianNoise) {
-  // sigma = 10 grey levels per channel. After the 3x3 blur the sky channel's noise is
-  // 10 / 3; across the edge (a 200-level step spread over the blur's 3 px, ~67 levels/px)
-  // a crossing moves by ~0.05 px, so the quantization bound (with 50 % margin) still holds.
+  // sigma = 10 grey levels per channel (no blur, the default). Across the edge the blue
+  // channel steps by 200 levels within one pixel, so a crossing moves by ~10/200 = 0.05 px
+  // and noise alone (P(|n| > 100) ~ 1e-23) makes no crossings: the quantization bound
+  // (with 50 % margin) still holds. With a 3x3 blur (noise 10/3, edge spread over 3 px) too.
   run_grid(10.0, 1.5);
+  vision::HorizonSettings blurred;
+  blurred.blur_px = 3;
+  run_grid(10.0, 1.5, {}, blurred);
 }
 
 TEST(HorizonEstimator, DepressedCameraGrid) {

@@ -8,6 +8,8 @@
 // onto the image by their plane's homography: pixels of the marker image ->
 // ground (n, e) (cv::getPerspectiveTransform on the four corners) -> image
 // (ground_homography()), cv::warpPerspective with a transparent border.
+#include <Eigen/Core>  // before opencv2/core/eigen.hpp
+#include <Eigen/LU>
 #include <array>
 #include <opencv2/aruco.hpp>
 #include <opencv2/core.hpp>
