@@ -89,6 +89,7 @@ AttitudeEstimate VisionAttitudeSensor::estimate(const cv::Mat& bgr) const {
     case EstimatorKind::Horizon: return estimate_from_horizon(bgr, k_, mount_, settings_.horizon);
     case EstimatorKind::Landmarks: return landmarks_->estimate(bgr);
     case EstimatorKind::Combined: {
+      if (landmarks_->markers().empty()) return estimate_from_horizon(bgr, k_, mount_, settings_.horizon);
       const auto detections = landmarks_->detect(bgr);
       AttitudeEstimate e = landmarks_->estimate_from_detections(detections);
       AttitudeEstimate h = estimate_from_horizon(bgr, k_, mount_, settings_.horizon);

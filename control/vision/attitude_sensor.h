@@ -27,8 +27,9 @@
 //     Truth           the true values (a fallback sensor).
 //   A channel not valid for max_hold_s since its last valid estimate became
 //   available is lost (attitude_lost(), heading_lost()); the policy goes on.
-//   Before the first estimate is available, the last valid values are the truth
-//   at the first call (alignment at start), counted as valid at that time.
+//   Before the first estimate is available the channels are in loss from the
+//   truth at the first call (an alignment at start, counted as valid then): Hold
+//   holds it, IntegrateRates integrates from it, Truth passes the truth.
 //   The horizon gives no heading: with EstimatorKind::Horizon psi is the truth
 //   (an ideal compass) and the heading channel is never lost.
 // Estimators: Horizon (horizon_estimator.h), Landmarks (landmark_estimator.h),

@@ -137,6 +137,31 @@ TEST(LandmarkEstimator, RenderedMarkersGrid) {
               max_pos, std::sqrt(ss_pos / n));
 }
 
+TEST(LandmarkEstimator, GaussianNoise) {
+  // sigma = 8 grey levels per channel: the corner sub-pixel fit averages the noise
+  // over its 7 x 7 window (~8 / 7 levels against a ~200-level edge: < 0.05 px more),
+  // so the clean grid's bounds (0.2 deg, 1 m) hold.
+  const auto mount = depressed_mount();
+  vision::test::SyntheticScene scene;
+  scene.ground_down_m = kGround;
+  unsigned seed = 11;
+  for (double phi_deg : {-15.0, 10.0})
+    for (double psi_deg : {30.0, -120.0}) {
+      const double phi = phi_deg * kDeg, theta = 0.05, psi = psi_deg * kDeg;
+      const Eigen::Vector3d p0(200.0, 100.0, kGround - 100.0);
+      scene.markers = markers_ahead(p0, psi);
+      const vision::LandmarkEstimator est(kCam, mount, scene.markers, kGround);
+      const auto s = state_at(phi, theta, psi, p0);
+      cv::Mat img = vision::test::render_view(kCam, vision::camera_pose(s, mount), scene);
+      vision::test::add_gaussian_noise(img, 8.0, seed++);
+      const auto e = est.estimate(img);
+      ASSERT_TRUE(e.attitude_valid) << e.status;
+      EXPECT_LT(std::max(std::abs(e.phi_rad - phi), std::abs(e.theta_rad - theta)), 0.2 * kDeg) << e.status;
+      EXPECT_LT(angle_error(e.psi_rad, psi), 0.2 * kDeg);
+      EXPECT_LT((e.p_N_m - p0).norm(), 1.0);
+    }
+}
+
 TEST(LandmarkEstimator, TooFewMarkersIsFlagged) {
   const auto mount = depressed_mount();
   const Eigen::Vector3d p0(0.0, 0.0, kGround - 100.0);
