@@ -1,0 +1,30 @@
+name: Ryan Navion
+description: >
+  Nelson, Flight Stability and Automatic Control, 2nd ed., Appendix B. Thrust
+  range and control limits are assumptions (see comments).
+mass:
+  weight_lb: 2750
+  Ixx_slug_ft2: 1048
+  Iyy_slug_ft2: 3000
+  Izz_slug_ft2: 3530
+  Ixz_slug_ft2: 0
+geometry:
+  S_ft2: 184
+  cbar_ft: 5.7
+  b_ft: 33.4
+reference:
+  altitude_ft: 0
+  V_ft_s: 176
+  alpha_deg: 0
+  gamma_deg: 0
+thrust:
+  reference_lb: 339
+  min_lb: 0
+  max_lb: 460
+  X_per_N: 1
+  Z_per_N: 0
+  M_ft: 0
+limits:
+  elevator: {min_deg: -25, max_deg: 25, rate_deg_s: 60}
+  aileron:  {min_deg: -20, max_deg: 20, rate_deg_s: 60}
+  rudder:   {min_deg: -30, max_deg: 30, rate_deg_s: 60}

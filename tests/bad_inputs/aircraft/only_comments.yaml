@@ -1,0 +1,2 @@
+# an aircraft
+# to be written

@@ -1,0 +1,2 @@
+- mass
+- geometry

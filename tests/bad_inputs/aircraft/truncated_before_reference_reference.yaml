@@ -1,0 +1,14 @@
+name: Ryan Navion
+description: >
+  Nelson, Flight Stability and Automatic Control, 2nd ed., Appendix B. Thrust
+  range and control limits are assumptions (see comments).
+mass:
+  weight_lb: 2750
+  Ixx_slug_ft2: 1048
+  Iyy_slug_ft2: 3000
+  Izz_slug_ft2: 3530
+  Ixz_slug_ft2: 0
+geometry:
+  S_ft2: 184
+  cbar_ft: 5.7
+  b_ft: 33.4

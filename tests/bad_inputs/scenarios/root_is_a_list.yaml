@@ -1,0 +1,2 @@
+- aircraft
+- simulation

@@ -1,0 +1,10 @@
+name: double_integrator
+A: [[0, 1, 0],
+    [0, 0, 1]]
+B: [[0],
+    [1]]
+Q: [[1, 0],
+    [0, 1]]
+R: [[1]]
+states: [x, v]
+inputs: [f]
