@@ -220,9 +220,19 @@ TrimResult trim(const Aircraft& aircraft, const AeroModel& model, const SixDofPa
   } else {
     std::string limits;
     for (const auto& l : res.binding_limits) limits += (limits.empty() ? "" : ", ") + l;
+    // Which equilibrium condition is furthest from holding (the residual's rows, see TrimProblem::residual).
+    static const char* const kConditions[kN] = {
+        "u_dot = 0 (x-force balance, in g)",      "v_dot = 0 (side-force balance, in g)",
+        "w_dot = 0 (z-force balance, in g)",      "p_dot = 0 (rolling-moment balance, rad/s^2)",
+        "q_dot = 0 (pitching-moment balance, rad/s^2)", "r_dot = 0 (yawing-moment balance, rad/s^2)",
+        "gamma = requested flight-path angle (rad)", "beta = 0 (coordinated flight, rad)",
+        "the requested bank angle or turn rate"};
+    Eigen::Index worst = 0;
+    if (r.allFinite()) r.cwiseAbs().maxCoeff(&worst);
     res.message = "trim infeasible at V = " + fmt(req.V_m_s) + " m/s, altitude " + fmt(req.altitude_m) +
                   " m: best residual " + fmt(res.residual) + " after " + std::to_string(res.iterations) +
-                  " iterations; " +
+                  " iterations; the condition furthest from holding: " + kConditions[worst] + " off by " +
+                  fmt(r(worst)) + "; " +
                   (limits.empty() ? std::string("no limit binds (the model has no equilibrium here)")
                                   : "binding limit: " + limits);
   }

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -36,6 +38,10 @@ LoadError::LoadError(std::string file, int line, std::string field, std::string 
 }  // namespace aero
 
 namespace aero::yaml_fields {
+
+namespace {
+constexpr double kMaxMagnitude = 1e16;  // see read_number
+}  // namespace
 
 int line_of(const YAML::Mark& m) { return m.is_null() ? 0 : m.line + 1; }
 
@@ -75,7 +81,27 @@ std::string describe_kind(const YAML::Node& n) {
     case YAML::NodeType::Map: return "a mapping";
     case YAML::NodeType::Sequence: return "a list";
     case YAML::NodeType::Null: return "nothing (empty value)";
-    case YAML::NodeType::Scalar: return "'" + n.Scalar() + "'";
+    case YAML::NodeType::Scalar: {
+      // Quoted as written, but one line of sensible length: control bytes
+      // (binary junk, a NUL) as \xNN, and at most 60 bytes.
+      std::string s;
+      for (const char ch : n.Scalar()) {
+        const auto c = static_cast<unsigned char>(ch);
+        if (c < 0x20 || c == 0x7f) {
+          static const char* const kHex = "0123456789abcdef";
+          s += "\\x";
+          s += kHex[c >> 4];
+          s += kHex[c & 15];
+        } else {
+          s += ch;
+        }
+        if (s.size() >= 60) {
+          s += "...";
+          break;
+        }
+      }
+      return "'" + s + "'";
+    }
     default: return "an undefined value";
   }
 }
@@ -115,10 +141,26 @@ double read_number(const Reader& r, const YAML::Node& v, const YAML::Mark& key_m
   }
   double x = 0.0;
   if (!YAML::convert<double>::decode(v, x)) {
+    // A number whose magnitude a double cannot hold (1e400) is not "not a number".
+    const std::string& text = v.Scalar();
+    char* end = nullptr;
+    errno = 0;
+    const double y = std::strtod(text.c_str(), &end);
+    if (!text.empty() && end == text.c_str() + text.size() && errno == ERANGE && std::abs(y) > 1.0) {
+      r.fail(v.Mark(), f, "is out of the range of a double (|x| > 1.8e308, got " + text + ")",
+             "give " + what + " as a finite number of sensible size");
+    }
     r.fail(v.Mark(), f, "must be a number, got '" + v.Scalar() + "'", "give " + what + " as a plain number");
   }
   if (!std::isfinite(x)) {
     r.fail(v.Mark(), f, "must be a finite number (got " + v.Scalar() + ")", "give " + what + " as a finite number");
+  }
+  // No input of these files is physically that large (the largest legitimate
+  // one is a random seed, <= 2^53 = 9.0e15); such a value is a typo or a unit
+  // error and would overflow the physics (m g, I w^2, q S) into inf.
+  if (std::abs(x) > kMaxMagnitude) {
+    r.fail(v.Mark(), f, "is implausibly large (|x| > 1e16, got " + v.Scalar() + ")",
+           "check the value and its unit; give " + what + " as a number of sensible size");
   }
   return x;
 }

@@ -94,7 +94,9 @@ class Reader {
 };
 
 /// A number from a scalar node: rejects empty values, non-scalars, quoted
-/// text, non-numbers and NaN/inf. `key_mark` locates an empty value.
+/// text, non-numbers, numbers beyond a double's range (1e400), NaN/inf, and
+/// |x| > 1e16 (no input of these files is that large; a typo or unit error
+/// that would overflow the physics). `key_mark` locates an empty value.
 double read_number(const Reader& r, const YAML::Node& v, const YAML::Mark& key_mark, const std::string& field,
                    const std::string& what);
 

@@ -58,7 +58,7 @@ Command add_trim_command(CLI::App& app) {
           << "\n"
           << std::defaultfloat << std::setprecision(3) << "  " << r.message << "\n";
     }
-    if (!r.converged) throw std::runtime_error(r.message);
+    if (!r.converged) throw std::runtime_error(trim_failure(*o, t));
   };
 }
 

@@ -53,8 +53,17 @@ TrimmedAircraft trim_from_options(const FlightConditionOptions& o, bool require_
     throw std::runtime_error("--gamma-deg needs --mode climb (level flight has gamma = 0)");
   }
   t.trim = aero::trim(t.aircraft, *t.model, t.params, t.request);
-  if (require_converged && !t.trim.converged) throw std::runtime_error(t.trim.message);
+  if (require_converged && !t.trim.converged) throw std::runtime_error(trim_failure(o, t));
   return t;
+}
+
+std::string trim_failure(const FlightConditionOptions& o, const TrimmedAircraft& t) {
+  const bool from_file = !o.speed_m_s && !o.altitude_m && !o.gamma_deg && !o.turn_rate_deg_s && !o.bank_deg;
+  return o.aircraft_path + ": " +
+         (from_file ? "field 'reference': at the file's reference condition, "
+                    : "at the condition of the options (--mode, --speed, --altitude, ...), ") +
+         t.trim.message + "; fix: choose a speed, altitude or manoeuvre the aircraft can hold" +
+         (from_file ? " (check the reference speed against the thrust range and the alpha validity)" : "");
 }
 
 }  // namespace tools

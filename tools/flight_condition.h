@@ -38,4 +38,9 @@ struct TrimmedAircraft {
 /// reason (bad file, bad option, or an infeasible trim when require_converged).
 TrimmedAircraft trim_from_options(const FlightConditionOptions& o, bool require_converged);
 
+/// The one-line message of a trim that did not converge: the aircraft file, the
+/// field 'reference' when the condition is the file's own (else the options),
+/// the trim's reason (aero::TrimResult::message) and a fix.
+std::string trim_failure(const FlightConditionOptions& o, const TrimmedAircraft& t);
+
 }  // namespace tools
