@@ -142,6 +142,16 @@ struct WorldSettings {
   GroundContact on_ground_contact = GroundContact::Stop;  ///< stop the run, or let Bullet collide
 };
 
+/// What a crossing of the aero model's stated validity (alpha, beta) does.
+enum class ValidityAction { Stop, Warn };
+
+/// Runtime guards of the run (control/run_guards.h), for every aircraft.
+struct GuardSettings {
+  double min_airspeed_m_s = 1.0;  ///< the run stops below this airspeed (0: no floor)
+  ValidityAction on_validity = ValidityAction::Stop;
+  double max_saturation_s = 0.0;  ///< a command outside its limits for longer stops the run; 0: no limit
+};
+
 struct SimulationSettings {
   double duration_s = 0.0;  ///< > 0
   double dt_s = 0.0;        ///< > 0, the logged / control step
@@ -150,6 +160,7 @@ struct SimulationSettings {
   IntegratorKind integrator = IntegratorKind::Rk4;  ///< engine native
   double gravity_m_s2 = 9.80665;
   WorldSettings world;
+  GuardSettings guards;
   /// Number of steps: duration/dt rounded to the nearest integer when within
   /// 1e-9 of it, else rounded up (the run ends at the first step time >= duration).
   long long steps = 0;

@@ -79,6 +79,12 @@
 //       up_axis: z                     #     y | z (default z), the Bullet world's up axis (plugin/world_frame.h)
 //       ground: {enabled: true, altitude_m: 0}  # optional; enabled defaults to true when the section is given
 //       on_ground_contact: stop        #     stop (default) | physical
+//     guards:                          #   optional: runtime guards of every aircraft (control/run_guards.h)
+//       min_airspeed_m_s: 1            #     or min_airspeed_kt; >= 0; the run stops below it; default 1 m/s (0: off)
+//       on_validity: stop              #     stop (default) | warn: alpha or beta beyond the aero model's
+//                                      #     stated validity (alpha_min/max, beta_max) stops the run or warns
+//       max_saturation_s: 5            #     > 0; a command beyond its actuator limits for longer stops the
+//                                      #     run; default: no limit
 //   output:                            # optional
 //     log_every: 1                     #   log every N-th step, N >= 1; default 1
 //     columns: [alpha_deg]             #   extra log columns; names of letters, digits, _ and .; no repeats

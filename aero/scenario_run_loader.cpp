@@ -18,6 +18,26 @@ namespace {
 
 constexpr double kMaxSteps = 1e8;
 const Alts kAltitude = {{"altitude_m", 1.0}, {"altitude_ft", kFt}};
+const Alts kMinAirspeed = {{"min_airspeed_m_s", 1.0}, {"min_airspeed_kt", kKt}};
+const Alts kMaxSaturation = {{"max_saturation_s", 1.0}};
+
+GuardSettings read_guards(const Section& sim) {
+  GuardSettings g;
+  const auto s = sim.sub("guards", keys_of({&kMinAirspeed, &kMaxSaturation}, {"on_validity"}),
+                         "the runtime guards (min_airspeed_m_s, on_validity, max_saturation_s)", false);
+  if (!s) return g;
+  const Reader& r = s->reader();
+  const Quantity v = s->quantity(kMinAirspeed, false, g.min_airspeed_m_s, "the airspeed below which the run stops");
+  require_at_least(r, v, 0.0, "give the airspeed floor (>= 0; 0: no floor)");
+  g.min_airspeed_m_s = v.si;
+  g.on_validity = s->choice("on_validity", {"stop", "warn"}, "stop", "validity action") == "stop"
+                      ? ValidityAction::Stop
+                      : ValidityAction::Warn;
+  const Quantity sat = s->quantity(kMaxSaturation, false, 0.0, "how long a command may stay beyond its limits");
+  if (sat.present) require_positive(r, sat, "give the longest allowed saturation in s (> 0), or remove the field");
+  g.max_saturation_s = sat.si;
+  return g;
+}
 
 const Alts kWindSpeed = {{"speed_m_s", 1.0}, {"speed_kt", kKt}};
 const Alts kWindFrom = {{"from_rad", 1.0}, {"from_deg", kDeg}};
@@ -123,7 +143,8 @@ WindSettings read_wind(const Section& root) {
 
 SimulationSettings read_simulation(const Section& root) {
   const Section s = *root.sub("simulation",
-                              {"duration_s", "dt_s", "substeps", "engine", "integrator", "gravity_m_s2", "world"},
+                              {"duration_s", "dt_s", "substeps", "engine", "integrator", "gravity_m_s2", "world",
+                               "guards"},
                               "the run settings (duration_s, dt_s, engine, ...)", true);
   const Reader& r = s.reader();
   SimulationSettings out;
@@ -151,6 +172,7 @@ SimulationSettings read_simulation(const Section& root) {
   const Quantity g = s.quantity({{"gravity_m_s2", 1.0}}, false, kG0, "the gravitational acceleration in m/s^2");
   require_at_least(r, g, 0.0, "give g >= 0 (0: no gravity)");
   out.gravity_m_s2 = g.si;
+  out.guards = read_guards(s);
 
   if (const auto w = s.sub("world", {"up_axis", "ground", "on_ground_contact"}, "the Bullet world settings", false)) {
     out.world.up_axis = w->choice("up_axis", {"y", "z"}, "z", "up axis") == "y" ? WorldUpAxis::Y : WorldUpAxis::Z;

@@ -11,13 +11,17 @@
 // step (so an ideal actuator applies a command in the very step it is given:
 // no one-step delay); then it samples the gust for the step. evaluate() gives the 6-DOF right-hand side at any state inside
 // the step with those held values.
+#include <array>
 #include <functional>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "aero/actuator.h"
 #include "aero/aero_model.h"
 #include "aero/aircraft.h"
 #include "aero/six_dof.h"
+#include "control/run_guards.h"
 
 namespace control {
 
@@ -33,7 +37,22 @@ class AircraftChain {
                 aero::ActuatorSet actuators, CommandSource command, GustSource gust = {});
 
   /// Starts the step [t, t + dt] at state s (see the timing convention).
+  /// Throws std::domain_error (engines turn it into the run's status) when the
+  /// command of a channel is not finite, or has stayed outside its actuator's
+  /// limits for longer than guards().max_saturation_s (control/run_guards.h).
   void begin_step(double t_s, double dt_s, const aero::RigidBodyState& s);
+
+  /// Runtime guards (control/run_guards.h); set before the run.
+  void set_guards(const RunGuards& guards) { guards_ = guards; }
+  const RunGuards& guards() const { return guards_; }
+  /// The air-data guards at the start of a step (state s at t_s, the air mass
+  /// of the previous step): "" when the run may go on, else the reason to stop
+  /// ("airspeed 0.8 m/s below the floor 1 m/s at t = 3.2 s"). A validity
+  /// crossing with on_validity warn is recorded in warnings() instead (the
+  /// first crossing of each limit only) and returns "".
+  std::string check_guards(double t_s, const aero::RigidBodyState& s);
+  /// Warnings recorded by check_guards, in order.
+  const std::vector<std::string>& warnings() const { return warnings_; }
 
   /// Deflections and thrust held over the current step.
   const aero::Controls& deflections() const { return held_; }
@@ -52,6 +71,11 @@ class AircraftChain {
   CommandSource command_;
   GustSource gust_;
   aero::Controls held_;
+  RunGuards guards_;
+  std::array<double, 4> saturated_s_{};  // per channel: time spent outside the limits without a break
+  std::array<double, 4> saturated_since_s_{};
+  std::array<bool, 3> warned_{};         // alpha below, alpha above, beta
+  std::vector<std::string> warnings_;
 };
 
 }  // namespace control

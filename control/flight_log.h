@@ -17,11 +17,12 @@ struct FlightSample {
   Eigen::Vector3d gust_B_m_s = Eigen::Vector3d::Zero();
 };
 
-/// ok = false stops a run: what happened, when, and where.
+/// ok = false stops a run: what happened, when, and where. `reason` starts with
+/// the body's name and states the value and the limit (control/run_guards.h).
 struct RunStatus {
   bool ok = true;
   std::string reason;
-  double t_s = 0.0;
+  double t_s = 0.0;  ///< simulated time of the step (or Bullet substep) the failure was seen in
 };
 
 struct FlightLog {
@@ -29,6 +30,9 @@ struct FlightLog {
   std::string engine;  ///< "bullet", "native", "linear"
   std::vector<FlightSample> samples;
   RunStatus status;
+  /// Guard crossings that did not stop the run (on_validity: warn), in order
+  /// (control/run_guards.h).
+  std::vector<std::string> warnings;
 };
 
 /// Sample of a state under a chain's held values (air data from its wind and gust).

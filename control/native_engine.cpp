@@ -18,7 +18,12 @@ NativeIntegrator parse_native_integrator(const std::string& name) {
 }
 
 std::string check_state(const aero::RigidBodyState& s, double ground_altitude_m) {
-  if (!s.pack().allFinite()) return "state is not finite (diverged)";
+  if (!s.pack().allFinite()) {
+    std::ostringstream o;
+    o << "state is not finite (diverged): p_N = (" << s.p_N_m.transpose() << ") m, v_B = (" << s.v_B_m_s.transpose()
+      << ") m/s, w_B = (" << s.w_B_rad_s.transpose() << ") rad/s, q_NB = (" << s.q_NB.coeffs().transpose() << ")";
+    return o.str();
+  }
   if (s.altitude_m() < ground_altitude_m) {
     std::ostringstream o;
     o << "ground contact: altitude " << s.altitude_m() << " m below the ground at " << ground_altitude_m << " m";
@@ -31,7 +36,9 @@ bool begin_engine_step(FlightLog& log, AircraftChain& chain, const RunOptions& o
                        const aero::RigidBodyState& s) {
   const double t = static_cast<double>(k) * o.dt_s;
   if (o.progress && k % std::max(o.progress_every, 1L) == 0) o.progress(t);
-  const std::string bad = check_state(s, o.ground_altitude_m);
+  std::string bad = check_state(s, o.ground_altitude_m);
+  if (bad.empty()) bad = chain.check_guards(t, s);
+  log.warnings = chain.warnings();
   if (!bad.empty()) {
     log.status = {false, log.name + ": " + bad, t};
     return false;
@@ -45,7 +52,7 @@ bool begin_engine_step(FlightLog& log, AircraftChain& chain, const RunOptions& o
 
 FlightLog run_native(const std::string& name, AircraftChain& chain, const aero::RigidBodyState& initial,
                      const NativeOptions& o) {
-  FlightLog log{name, "native", {}, {}};
+  FlightLog log{name, "native", {}, {}, {}};
   log.samples.reserve(static_cast<size_t>(o.steps / std::max(o.log_every, 1) + 2));
   aero::StateVector x = initial.pack();
   auto f = [&chain](double, const aero::StateVector& y) -> aero::StateVector { return chain.derivative(y); };
@@ -85,7 +92,7 @@ FlightLog run_native(const std::string& name, AircraftChain& chain, const aero::
       }
       aero::normalize_quaternion(x);
     } catch (const std::exception& e) {
-      log.status = {false, e.what(), t};
+      log.status = {false, log.name + ": " + e.what(), t};
       break;
     }
   }

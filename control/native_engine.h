@@ -39,7 +39,8 @@ FlightLog run_native(const std::string& name, AircraftChain& chain, const aero::
 std::string check_state(const aero::RigidBodyState& s, double ground_altitude_m);
 
 /// The start of step k of an engine's loop, shared by the engines: progress,
-/// guards, chain.begin_step and the log sample. Returns false when the run must
+/// guards (check_state, then chain.check_guards; log.warnings follows the
+/// chain's), chain.begin_step and the log sample. Returns false when the run must
 /// stop (status set, or k is the last sample). May throw what begin_step throws.
 bool begin_engine_step(FlightLog& log, AircraftChain& chain, const RunOptions& o, long k,
                        const aero::RigidBodyState& s);

@@ -32,7 +32,7 @@ std::vector<control::FlightLog> run_bullet(const std::vector<BulletBody>& bodies
       ao.gyroscopic = o.gyroscopic;
       ids.push_back(aw.add_aircraft(b.chain->constants().params.mass, b.initial,
                                     std::make_shared<ChainProvider>(*b.chain), ao));
-      logs.push_back({b.name, "bullet", {}, {}});
+      logs.push_back({b.name, "bullet", {}, {}, {}});
     }
     const double h = o.dt_s / o.substeps;
     const int every = std::max(o.log_every, 1);
@@ -43,8 +43,9 @@ std::vector<control::FlightLog> run_bullet(const std::vector<BulletBody>& bodies
       std::vector<aero::RigidBodyState> before;
       for (size_t i = 0; i < bodies.size(); ++i) {
         before.push_back(aw.state(ids[i]));
-        const std::string bad = control::check_state(before.back(), o.ground ? o.ground_altitude_m : -1e300);
-        if (!bad.empty()) status = {false, bodies[i].name + ": " + bad, t};
+        std::string bad = control::check_state(before.back(), o.ground ? o.ground_altitude_m : -1e300);
+        if (bad.empty()) bad = bodies[i].chain->check_guards(t, before.back());
+        if (!bad.empty() && status.ok) status = {false, bodies[i].name + ": " + bad, t};
       }
       if (!status.ok) break;
       // One substep per stepSimulation call: Bullet's own substep count,
@@ -82,7 +83,10 @@ std::vector<control::FlightLog> run_bullet(const std::vector<BulletBody>& bodies
         status = {false, reason, a.t_s};
       }
     }
-    for (auto& l : logs) l.status = status;
+    for (size_t i = 0; i < logs.size(); ++i) {
+      logs[i].status = status;
+      logs[i].warnings = bodies[i].chain->warnings();
+    }
     for (int id : ids) aw.remove_aircraft(id);
   }
   if (ground_body) world.removeRigidBody(ground_body.get());

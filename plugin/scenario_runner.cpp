@@ -4,6 +4,8 @@
 #include <stdexcept>
 
 #include "aero/aero_model_factory.h"
+#include "aero/coefficient_model.h"
+#include "aero/perturbation_model.h"
 #include "aero/rotation.h"
 #include "aero/trim.h"
 #include "aero/turbulence.h"
@@ -42,6 +44,17 @@ control::GustSource make_gust(const aero::TurbulenceSettings& t, std::uint64_t s
   return [dryden](double dt, double V, double h) { return dryden->step(dt, V, h); };
 }
 
+// The largest |beta| the model claims: the coefficient set's beta_max; the
+// perturbation model's +-0.26 rad (15 deg) band, as for its alpha; none else.
+// (AeroModel states only its alpha range.)
+double beta_validity_rad(const aero::AeroModel& model, const aero::Aircraft& aircraft) {
+  if (dynamic_cast<const aero::CoefficientModel*>(&model) && aircraft.coefficients) {
+    return aircraft.coefficients->beta_max_rad;
+  }
+  if (dynamic_cast<const aero::PerturbationModel*>(&model)) return 0.26;
+  return M_PI;
+}
+
 aero::ActuatorSet make_actuators(const aero::ScenarioAircraft& a, const aero::Controls& initial) {
   aero::Aircraft ac = a.aircraft;
   if (!a.actuators.use_rate_limits) {
@@ -73,12 +86,19 @@ PreparedRun prepare_run(const aero::Scenario& sc, const RunOverrides& ov) {
 
   run.log_every = sc.output.log_every;
   if (!sc.output.columns.empty()) {
-    throw std::runtime_error(sc.source_file + ": output.columns '" + sc.output.columns.front() +
-                             "': extra log columns are not supported yet; the CSV always has the standard columns "
-                             "(remove the field)");
+    throw std::runtime_error(sc.source_file + ": field 'output.columns': '" + sc.output.columns.front() +
+                             "': extra log columns are not supported yet; the CSV always has the standard columns; "
+                             "fix: remove the field");
+  }
+  if (st.engine == aero::EngineKind::Linear && !sc.rigid_bodies.empty()) {
+    throw std::invalid_argument(sc.source_file + ": field 'rigid_bodies[0]': rigid body '" + sc.rigid_bodies[0].name +
+                                "' cannot run on the linear engine (it linearizes aircraft at a trim); fix: run "
+                                "rigid bodies on the bullet or native engine");
   }
   std::uint64_t index = 0;
-  for (const aero::ScenarioAircraft& a : sc.aircraft) {
+  for (size_t ai = 0; ai < sc.aircraft.size(); ++ai) {
+    const aero::ScenarioAircraft& a = sc.aircraft[ai];
+    const std::string where = sc.source_file + ": field 'aircraft[" + std::to_string(ai) + "]";
     PreparedBody b;
     b.name = a.name;
     std::shared_ptr<const aero::AeroModel> model = aero::make_aero_model(a.aircraft, a.model, st.gravity_m_s2);
@@ -87,7 +107,11 @@ PreparedRun prepare_run(const aero::Scenario& sc, const RunOverrides& ov) {
     p.g_m_s2 = st.gravity_m_s2;
     if (a.initial.kind == aero::InitialKind::Trim) {
       const aero::TrimResult t = aero::trim(a.aircraft, *model, p, a.initial.trim);
-      if (!t.converged) throw std::runtime_error("aircraft '" + a.name + "': " + t.message);
+      if (!t.converged) {
+        throw std::runtime_error(where + ".initial.trim': aircraft '" + a.name + "' (" + a.resolved_file + "): " +
+                                 t.message + "; fix: choose a speed, altitude or manoeuvre the aircraft can hold "
+                                 "(`aerobullet trim` explores them)");
+      }
       b.trim = t.point;
       b.trim.state.p_N_m.x() = a.initial.north_m;
       b.trim.state.p_N_m.y() = a.initial.east_m;
@@ -108,11 +132,20 @@ PreparedRun prepare_run(const aero::Scenario& sc, const RunOverrides& ov) {
     cc.engine_dt_s = st.dt_s;
     cc.limits = a.aircraft.limits;
     b.controllers = control::make_controllers(a.controllers, cc);
+    control::RunGuards guards;
+    guards.min_airspeed_m_s = st.guards.min_airspeed_m_s;
+    guards.alpha_min_rad = model->alpha_min_rad();
+    guards.alpha_max_rad = model->alpha_max_rad();
+    guards.beta_max_rad = beta_validity_rad(*model, a.aircraft);
+    guards.on_validity = st.guards.on_validity == aero::ValidityAction::Stop ? control::ValidityAction::Stop
+                                                                            : control::ValidityAction::Warn;
+    if (st.guards.max_saturation_s > 0.0) guards.max_saturation_s = st.guards.max_saturation_s;
     b.chain = std::make_unique<control::AircraftChain>(
         model, p, make_actuators(a, u0),
         control::make_command_source([inputs, u0](double t) { return inputs.command(t, u0); }, b.controllers,
                                      p.wind_N_m_s),
         make_gust(sc.wind.turbulence, sc.wind.turbulence.seed + index++));
+    b.chain->set_guards(guards);
     run.bodies.push_back(std::move(b));
   }
   for (const aero::ScenarioRigidBody& r : sc.rigid_bodies) {
@@ -179,8 +212,8 @@ std::vector<control::FlightLog> run_prepared(PreparedRun& run) {
       o.ground_altitude_m = ground;
       for (auto& b : run.bodies) {
         if (!b.is_aircraft) {
-          throw std::invalid_argument("rigid body '" + b.name + "': the linear engine linearizes aircraft at a trim; "
-                                      "run rigid bodies on the bullet or native engine");
+          throw std::invalid_argument("rigid body '" + b.name + "' (field 'rigid_bodies'): the linear engine "
+                                      "linearizes aircraft at a trim; run rigid bodies on the bullet or native engine");
         }
         logs.push_back(control::run_linear(b.name, *b.chain, b.trim, o, b.initial));
       }

@@ -86,6 +86,7 @@ Command add_simulate_command(CLI::App& app) {
       write_file_atomically(path, flight_csv(log));
       out << log.name << ": " << log.samples.size() << " samples on the " << log.engine << " engine -> " << path
           << "\n";
+      for (const std::string& w : log.warnings) out << "warning: " << log.name << ": " << w << "\n";
       if (!o->plot.empty()) {
         plot_flight({{log.name + " (" + log.engine + ")", &log}}, sc.name + ": " + log.name,
                     path_for(o->plot, log.name, logs.size()));
