@@ -18,7 +18,7 @@ endfunction()
 aerobullet_test_suite(aero_tests aero aerobullet_aero yaml-cpp)
 aerobullet_test_suite(control_tests control aerobullet_control)
 aerobullet_test_suite(plugin_tests plugin aerobullet_plugin)
-aerobullet_test_suite(tools_tests tools aerobullet_cli)
+aerobullet_test_suite(tools_tests tools aerobullet_cli yaml-cpp)
 target_compile_definitions(tools_tests PRIVATE AEROBULLET_BINARY="$<TARGET_FILE:aerobullet>")
 add_dependencies(tools_tests aerobullet)
 
