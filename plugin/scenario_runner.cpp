@@ -5,7 +5,6 @@
 
 #include "aero/aero_model_factory.h"
 #include "aero/coefficient_model.h"
-#include "aero/perturbation_model.h"
 #include "aero/rotation.h"
 #include "aero/trim.h"
 #include "aero/turbulence.h"
@@ -44,14 +43,13 @@ control::GustSource make_gust(const aero::TurbulenceSettings& t, std::uint64_t s
   return [dryden](double dt, double V, double h) { return dryden->step(dt, V, h); };
 }
 
-// The largest |beta| the model claims: the coefficient set's beta_max; the
-// perturbation model's +-0.26 rad (15 deg) band, as for its alpha; none else.
-// (AeroModel states only its alpha range.)
+// The largest |beta| the model claims: the coefficient set's beta_max. The
+// other models state no sideslip validity (AeroModel states only its alpha
+// range; the perturbation model's is +-15 deg around the reference), so no check.
 double beta_validity_rad(const aero::AeroModel& model, const aero::Aircraft& aircraft) {
   if (dynamic_cast<const aero::CoefficientModel*>(&model) && aircraft.coefficients) {
     return aircraft.coefficients->beta_max_rad;
   }
-  if (dynamic_cast<const aero::PerturbationModel*>(&model)) return 0.26;
   return M_PI;
 }
 
