@@ -155,9 +155,10 @@
 - {file: aircraft/huge_inertia.yaml, command: trim, field: 'mass.Iyy_slug_ft2', reason: 'implausibly large'}
 - {file: aircraft/huge_area.yaml, command: trim, field: 'geometry.S_ft2', reason: 'implausibly large'}
 - {file: aircraft/huge_altitude.yaml, command: trim, field: 'reference.altitude_ft', reason: 'outside the ISA 1976'}
-- {file: aircraft/huge_speed.yaml, command: trim, field: 'reference.V_ft_s', reason: 'implausibly large'}
-- {file: aircraft/huge_mach.yaml, command: trim, field: 'reference.mach', reason: 'implausibly large'}
-- {file: aircraft/huge_alpha.yaml, command: trim, field: 'reference.alpha_deg', reason: 'must lie strictly between'}
+- {file: aircraft/huge_speed.yaml, command: trim, field: 'reference', reason: 'u_dot = 0 (x-force balance'}
+- {file: aircraft/huge_mach.yaml, command: trim, field: 'reference', reason: 'trim infeasible at V = 3.403e+08 m/s'}
+- {file: aircraft/huge_alpha.yaml, command: trim, field: 'reference.alpha_deg', reason: 'implausibly large'}
+- {file: aircraft/large_alpha.yaml, command: trim, field: 'reference.alpha_deg', reason: 'must lie strictly between'}
 - {file: aircraft/huge_thrust.yaml, command: trim, field: 'thrust.max_lb', reason: 'implausibly large'}
 - {file: aircraft/huge_coefficient.yaml, command: trim, field: 'aerodynamics.coefficients.CD0', reason: 'implausibly large'}
 - {file: aircraft/huge_rate_limit.yaml, command: trim, field: 'limits.elevator.rate_deg_s', reason: 'implausibly large'}

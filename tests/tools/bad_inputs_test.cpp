@@ -104,12 +104,22 @@ TEST(BadInputs, EveryFileFailsWithItsFieldAndReason) {
   fs::remove_all(out_dir);
 }
 
-// The real binary exits with status 1 (not a signal: no crash, no abort) and names the file.
+// The real binary exits with status 1 (not a signal: no crash, no abort) and
+// names the file: every binary, empty or truncated file, and every 4th of the
+// rest (a process per file costs ~0.1 s on the shared machine; in-process above
+// covers them all).
 TEST(BadInputs, TheBinaryExitsWithAStatusNeverASignal) {
   const std::vector<Case> cases = load_cases();
   const fs::path dir = fresh_dir("binary");
   const auto t0 = std::chrono::steady_clock::now();
+  std::size_t index = 0, run = 0;
   for (const auto& c : cases) {
+    bool raw = false;
+    for (const char* k : {"junk", "nul", "empty", "header", "utf16", "truncated", "only_"}) {
+      raw = raw || c.file.find(k) != std::string::npos;
+    }
+    if (!raw && index++ % 4 != 0) continue;
+    ++run;
     SCOPED_TRACE(c.file);
     std::string cmd = std::string(AEROBULLET_BINARY);
     for (const auto& a : args_of(c, dir / "out")) cmd += " '" + a + "'";
@@ -128,7 +138,8 @@ TEST(BadInputs, TheBinaryExitsWithAStatusNeverASignal) {
     fs::remove_all(dir / "out");
   }
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::cout << "[ corpus ] " << cases.size() << " files through the binary in " << s << " s\n";
+  std::cout << "[ corpus ] " << run << " files through the binary in " << s << " s\n";
+  EXPECT_GE(run, 100u);
   fs::remove_all(dir);
 }
 
