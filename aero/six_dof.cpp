@@ -37,6 +37,10 @@ RigidBodyConstants::RigidBodyConstants(const SixDofParams& p)
 namespace {
 
 [[noreturn, gnu::cold, gnu::noinline]] void throw_zero_airspeed(double V) {
+  if (!std::isfinite(V)) {
+    throw std::domain_error("air-relative velocity not finite (airspeed " + std::to_string(V) +
+                            " m/s): the state, wind or gust diverged");
+  }
   throw std::domain_error("airspeed " + std::to_string(V) + " m/s is ~0: angle of attack undefined");
 }
 

@@ -124,14 +124,14 @@ TEST(RunGuards, AirspeedFloorStopsEveryEngine) {
   }
 }
 
-// Ground contact: a trimmed straight descent, gamma = -10 deg at 53.6 m/s from
-// 50 m to a ground at 0 m: the CG reaches the ground at t* = 50 / (53.6 sin 10 deg)
-// = 5.372 s (closed form: the trim holds the path). Native and linear stop at
+// Ground contact: a trimmed straight descent, gamma = -3 deg at 53.6 m/s from
+// 20 m to a ground at 0 m: the CG reaches the ground at t* = 20 / (53.6 sin 3 deg)
+// = 7.13 s (closed form: the trim holds the path). Native and linear stop at
 // the first step at or after t*; Bullet's box (the Navion's equivalent box)
 // touches before the CG gets there: within [t* - 1 s, t* + dt].
 TEST(RunGuards, GroundContactStopsEveryEngine) {
-  const double t_star = 50.0 / (53.6 * std::sin(10 * kDeg));
-  const std::string trim = "{mode: climb, speed_m_s: 53.6, altitude_m: 50, gamma_deg: -10}";
+  const double t_star = 20.0 / (53.6 * std::sin(3 * kDeg));
+  const std::string trim = "{mode: climb, speed_m_s: 53.6, altitude_m: 20, gamma_deg: -3}";
   for (aero::EngineKind e : kEngines) {
     const control::FlightLog log = fly(navion(trim, "      []\n", 10.0, "", "{enabled: true, altitude_m: 0}"), e);
     EXPECT_FALSE(log.status.ok);
@@ -163,7 +163,9 @@ TEST(RunGuards, SaturationLongerThanAllowedStopsEveryEngine) {
                              "max_saturation_s = 1 s"}) {
       EXPECT_NE(log.status.reason.find(part), std::string::npos) << part << " not in: " << log.status.reason;
     }
-    EXPECT_NEAR(log.samples.back().t_s, 1.49, 1e-9) << log.engine;
+    // Native, linear: the last sample is the step before; Bullet logs the failing
+    // step's first substep (its state is the one before the step) before it sees the status.
+    EXPECT_NEAR(log.samples.back().t_s, e == aero::EngineKind::Bullet ? 1.5 : 1.49, 1e-9) << log.engine;
   }
 }
 
@@ -227,14 +229,16 @@ TEST(RunGuards, NonFiniteControllerOutputStopsEveryEngine) {
     EXPECT_NE(log.status.reason.find("controller output not finite: command delta_a = nan"), std::string::npos)
         << log.status.reason;
     for (const auto& s : log.samples) ASSERT_TRUE(s.state.pack().allFinite());
-    EXPECT_NEAR(log.samples.back().t_s, 0.29, 1e-9);
+    EXPECT_NEAR(log.samples.back().t_s, e == aero::EngineKind::Bullet ? 0.3 : 0.29, 1e-9) << log.engine;
   }
 }
 
 // A non-finite air mass (a gust source that returns NaN from its 31st call, the
-// step that starts at t = 0.3 s): native and linear integrate it into the state
-// and stop at the next step, 0.31 s, with "state is not finite"; Bullet never
-// lets it into the body (AeroWorld rejects the non-finite wrench at 0.3 s).
+// step that starts at t = 0.3 s): the nonlinear engines refuse to evaluate the
+// 6-DOF equations with it at 0.3 s (native: the integrator's first stage;
+// Bullet: inside the provider, so the wrench never reaches the body); the
+// linear model integrates it into the state and stops at the next step, 0.31 s,
+// with "state is not finite".
 TEST(RunGuards, NonFiniteStateStopsEveryEngine) {
   NavionChain n;
   for (aero::EngineKind e : kEngines) {
@@ -242,9 +246,9 @@ TEST(RunGuards, NonFiniteStateStopsEveryEngine) {
     const control::FlightLog log = run_on(e, n, *chain).front();
     EXPECT_FALSE(log.status.ok);
     EXPECT_NE(log.status.reason.find("navion: "), std::string::npos) << log.status.reason;
-    if (e == aero::EngineKind::Bullet) {
+    if (e != aero::EngineKind::Linear) {
       EXPECT_NEAR(log.status.t_s, 0.3, 1e-9) << log.status.reason;
-      EXPECT_NE(log.status.reason.find("non-finite wrench"), std::string::npos) << log.status.reason;
+      EXPECT_NE(log.status.reason.find("air-relative velocity not finite"), std::string::npos) << log.status.reason;
     } else {
       EXPECT_NEAR(log.status.t_s, 0.31, 1e-9) << log.status.reason;
       EXPECT_NE(log.status.reason.find("state is not finite"), std::string::npos) << log.status.reason;
