@@ -12,6 +12,7 @@
 
 #include "aero/aero_model_factory.h"
 #include "aero/aircraft.h"
+#include "aero/camera_spec.h"
 #include "aero/controller_spec.h"
 #include "aero/controls.h"
 #include "aero/input_signal.h"
@@ -83,6 +84,8 @@ struct ScenarioAircraft {
   InputSchedule inputs;
   ActuatorSettings actuators;
   std::vector<ControllerSpec> controllers;  ///< in the order applied (controller_spec.h)
+  CameraSpec camera;  ///< the synthetic camera on this aircraft (camera.present = false: none)
+  VisionSpec vision;  ///< attitude from the camera fed to the controllers (vision.present = false: truth)
 };
 
 /// A plain rigid body, no aerodynamics: gravity only (the simplest check of an
@@ -169,6 +172,7 @@ struct Scenario {
   WindSettings wind;
   SimulationSettings simulation;
   OutputSettings output;
+  SceneSpec scene;  ///< what the cameras see (defaults when the file has no `scene:`)
 };
 
 // ---- names ----------------------------------------------------------------------------------------

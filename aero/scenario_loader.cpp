@@ -107,10 +107,10 @@ struct BodyStart {
 };
 
 ScenarioAircraft read_aircraft_entry(const Reader& r, const YAML::Node& node, const std::string& path,
-                                     const std::filesystem::path& base_dir, NameTable& names,
-                                     std::vector<BodyStart>& starts) {
-  const Section s(r, node, path, node.Mark(), {"name", "file", "model", "initial", "inputs", "actuators", "controllers"},
-                  "aircraft fields (name, file, model, initial, inputs, actuators, controllers)");
+                                     const std::filesystem::path& base_dir, const SceneSpec& scene,
+                                     NameTable& names, std::vector<BodyStart>& starts) {
+  const Section s(r, node, path, node.Mark(), {"name", "file", "model", "initial", "inputs", "actuators", "controllers", "camera", "vision"},
+                  "aircraft fields (name, file, model, initial, inputs, actuators, controllers, camera, vision)");
   ScenarioAircraft out;
   out.name = read_name(s, names);
   out.file = s.string("file", true, "add 'file: aircraft/<name>.yaml' (relative to this scenario's directory)");
@@ -184,6 +184,8 @@ ScenarioAircraft read_aircraft_entry(const Reader& r, const YAML::Node& node, co
   }
   out.actuators = read_actuators(s);
   out.controllers = read_controllers(s);
+  out.camera = read_camera(s);
+  out.vision = read_vision(s, out.controllers, out.camera, scene);
   return out;
 }
 
@@ -208,7 +210,7 @@ ScenarioRigidBody read_rigid_body(const Reader& r, const YAML::Node& node, const
 
 Scenario read_scenario(const Reader& r, const YAML::Node& doc, const std::filesystem::path& base_dir) {
   const Section root(r, doc, "", doc.Mark(),
-                     {"name", "description", "aircraft", "rigid_bodies", "wind", "simulation", "output"},
+                     {"name", "description", "aircraft", "rigid_bodies", "wind", "simulation", "output", "scene"},
                      "scenario sections (aircraft, simulation, ...)");
   Scenario sc;
   sc.source_file = r.file();
@@ -218,13 +220,14 @@ Scenario read_scenario(const Reader& r, const YAML::Node& doc, const std::filesy
   sc.simulation = read_simulation(root);
   sc.wind = read_wind(root);
   sc.output = read_output(root);
+  sc.scene = read_scene(root, sc.simulation.world.ground);
 
   NameTable names;
   std::vector<BodyStart> starts;
   const auto ac = root.list("aircraft", false, "aircraft entries", "");
   if (ac) {
     for (std::size_t i = 0; i < ac->size(); ++i) {
-      sc.aircraft.push_back(read_aircraft_entry(r, ac->at(i), ac->field(i), base_dir, names, starts));
+      sc.aircraft.push_back(read_aircraft_entry(r, ac->at(i), ac->field(i), base_dir, sc.scene, names, starts));
     }
   }
   const auto rb = root.list("rigid_bodies", false, "rigid-body entries", "");

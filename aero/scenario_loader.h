@@ -53,6 +53,10 @@
 //         use_rate_limits: true        #     the aircraft file's rate limits; default true
 //       controllers:                   #   optional list (aero/controller_spec.h; types and fields:
 //         - {type: pitch_attitude, gain: -0.1}   # worlds/README.md "Controllers")
+//       camera: {resolution: [640, 480], hfov_deg: 60, depression_deg: 10, rate_hz: 30, latency_s: 0.05}
+//                                      #   optional synthetic camera (aero/camera_spec.h; worlds/README.md
+//       vision: {estimator: combined, on_loss: hold, feeds: all}   # "Camera and vision"); vision needs camera
+//   scene:                             # optional: sky/ground colours, texture, runway, markers (same section)
 //   rigid_bodies:                      # optional list: plain rigid bodies, no aerodynamics
 //     - name: box                      #   required, unique
 //       mass_kg: 17642                 #   the aircraft files' mass keys (mass_slug, weight_lb, ...)

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "aero/camera_spec.h"
 #include "aero/scenario.h"
 #include "aero/yaml_fields.h"
 
@@ -50,5 +51,16 @@ std::vector<ControllerSpec> read_controllers(const yaml_fields::Section& aircraf
 const std::vector<std::string>& localization_keys();
 /// Fills c.localization from a `type: localization` entry (c.kind set to Localization).
 ControllerSpec read_localization(const yaml_fields::Section& s, ControllerSpec c);
+
+// scenario_camera_loader.cpp (aero/camera_spec.h)
+/// The top-level `scene:` (defaults when absent); the ground altitude from `ground`.
+SceneSpec read_scene(const yaml_fields::Section& root, const GroundSettings& ground);
+/// An aircraft entry's `camera:` (present = false when absent).
+CameraSpec read_camera(const yaml_fields::Section& aircraft_entry);
+/// An aircraft entry's `vision:` (present = false when absent); needs the camera,
+/// resolves `feeds` against the aircraft's controllers.
+/// A landmarks estimator needs markers in `scene`.
+VisionSpec read_vision(const yaml_fields::Section& aircraft_entry, const std::vector<ControllerSpec>& controllers,
+                       const CameraSpec& camera, const SceneSpec& scene);
 
 }  // namespace aero::scenario_detail

@@ -1,6 +1,8 @@
 #include "plugin/bullet_engine.h"
 
+#include <exception>
 #include <memory>
+#include <string>
 
 #include "plugin/chain_provider.h"
 
@@ -47,6 +49,14 @@ std::vector<control::FlightLog> run_bullet(const std::vector<BulletBody>& bodies
         if (!bad.empty()) status = {false, bodies[i].name + ": " + bad, t};
       }
       if (!status.ok) break;
+      if (o.on_step) {
+        try {
+          o.on_step(t, before);
+        } catch (const std::exception& e) {
+          status = {false, std::string("step observer: ") + e.what(), t};
+          break;
+        }
+      }
       // One substep per stepSimulation call: Bullet's own substep count,
       // int(dt / (dt / n)), rounds to n - 1 for some (dt, n) and would drop a substep.
       // The sample at t: the state before the step and the deflections held in its

@@ -6,6 +6,7 @@
 // stepSimulation(dt, substeps, h) call, without Bullet's rounding of the
 // substep count). Never throws for a failing run: the logs' status says what
 // happened (non-finite state, provider error, ground contact), when, and where.
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,11 @@ struct BulletOptions : control::RunOptions {
   bool ground = false;           ///< a static ground plane at ground_altitude_m
   ContactPolicy contact = ContactPolicy::StopRun;
   GyroscopicMode gyroscopic = GyroscopicMode::ImplicitBody;
+  /// Optional: called at the start of every step k = 0 .. steps (t = k dt, also
+  /// the last sample) with every body's state, in the order given, before the
+  /// step is simulated (cameras render from it; plugin/camera_recorder.h).
+  /// Must not throw (an exception stops the run with its message as the status).
+  std::function<void(double t_s, const std::vector<aero::RigidBodyState>& states)> on_step;
 };
 
 /// One log per body, in the order given; all share the run's status.

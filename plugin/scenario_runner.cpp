@@ -138,11 +138,16 @@ std::vector<control::FlightLog> run_prepared(PreparedRun& run) {
   const aero::SimulationSettings& st = run.settings;
   std::vector<control::FlightLog> logs;
   const double ground = st.world.ground.enabled ? st.world.ground.altitude_m : -1e300;
+  if (run.on_step && st.engine != aero::EngineKind::Bullet) {
+    throw std::invalid_argument(std::string("cameras render the Bullet world: run on the bullet engine, not ") +
+                                aero::to_string(st.engine));
+  }
   switch (st.engine) {
     case aero::EngineKind::Bullet: {
       BulletOptions o;
       o.log_every = run.log_every;
       o.progress = run.progress;
+      o.on_step = run.on_step;
       o.dt_s = st.dt_s;
       o.steps = st.steps;
       o.substeps = st.substeps;

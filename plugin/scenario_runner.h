@@ -37,6 +37,10 @@ struct PreparedRun {
   aero::SimulationSettings settings;  ///< with the overrides applied
   int log_every = 1;
   std::function<void(double t_s)> progress;  ///< optional, called every 10000 steps
+  /// Optional, engine bullet only: BulletOptions::on_step (every body's state at
+  /// the start of every step; the order of `bodies`). run_prepared throws
+  /// std::invalid_argument when it is set for another engine.
+  std::function<void(double t_s, const std::vector<aero::RigidBodyState>& states)> on_step;
   std::vector<PreparedBody> bodies;
 };
 

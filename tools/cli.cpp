@@ -22,6 +22,7 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   commands["crosscheck"] = add_crosscheck_command(app);
   commands["demo"] = add_demo_command(app);
   commands["upset-study"] = add_upset_study_command(app);
+  commands["render"] = add_render_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {

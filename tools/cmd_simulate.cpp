@@ -5,6 +5,9 @@
 #include <optional>
 
 #include "aero/scenario_loader.h"
+#include "plugin/camera_io.h"
+#include "plugin/camera_recorder.h"
+#include "plugin/camera_setup.h"
 #include "plugin/scenario_runner.h"
 #include "tools/atomic_file.h"
 #include "tools/commands.h"
@@ -32,7 +35,7 @@ std::string path_for(const std::string& out, const std::string& name, size_t n_b
 Command add_simulate_command(CLI::App& app) {
   auto* sub = app.add_subcommand("simulate", "run a scenario on the bullet, native or linear engine");
   struct Options {
-    std::string scenario, engine, out, plot, integrator;
+    std::string scenario, engine, out, plot, integrator, video, video_aircraft;
     std::optional<double> dt, duration;
     std::optional<int> substeps;
   };
@@ -48,11 +51,15 @@ Command add_simulate_command(CLI::App& app) {
   sub->add_option("--duration", o->duration, "simulated time [s]")->check(CLI::PositiveNumber);
   sub->add_option("--out", o->out, "CSV of the run (written whole or not at all)")->required();
   sub->add_option("--plot", o->plot, "PNG of the main responses");
+  sub->add_option("--video", o->video, "AVI (MJPG) of every camera frame, at the camera's rate (engine bullet)");
+  sub->add_option("--video-aircraft", o->video_aircraft, "the aircraft whose camera --video records (default: the "
+                                                         "first with a camera)");
   return [o](std::ostream& out) {
     const aero::Scenario sc = aero::load_scenario(o->scenario);
     // Outputs never replace an input, nor each other.
-    const std::vector<std::string> outputs = o->plot.empty() ? std::vector<std::string>{o->out}
-                                                             : std::vector<std::string>{o->out, o->plot};
+    std::vector<std::string> outputs = {o->out};
+    if (!o->plot.empty()) outputs.push_back(o->plot);
+    if (!o->video.empty()) outputs.push_back(o->video);
     std::vector<std::string> inputs = {o->scenario};
     for (const auto& a : sc.aircraft) inputs.push_back(a.resolved_file);
     for (const std::string& output : outputs) {
@@ -66,6 +73,11 @@ Command add_simulate_command(CLI::App& app) {
     if (!o->plot.empty() && std::filesystem::absolute(o->plot) == std::filesystem::absolute(o->out)) {
       throw std::runtime_error("--plot and --out name the same file '" + o->out + "'");
     }
+    if (!o->video.empty() && (std::filesystem::absolute(o->video) == std::filesystem::absolute(o->out) ||
+                              (!o->plot.empty() && std::filesystem::absolute(o->video) == std::filesystem::absolute(o->plot)))) {
+      throw std::runtime_error("--video names the same file as --out or --plot: '" + o->video + "'");
+    }
+    if (o->video.empty() && !o->video_aircraft.empty()) throw std::runtime_error("--video-aircraft needs --video");
     plugin::RunOverrides ov;
     if (!o->engine.empty()) ov.engine = parse_engine(o->engine);
     if (o->integrator == "rk4") ov.integrator = aero::IntegratorKind::Rk4;
@@ -79,8 +91,26 @@ Command add_simulate_command(CLI::App& app) {
     if (run.settings.steps >= 100000) {
       run.progress = [T](double t) { std::cerr << "\r  simulated " << t << " of " << T << " s" << std::flush; };
     }
+    std::unique_ptr<plugin::VideoFile> video;
+    std::unique_ptr<plugin::CameraRecorder> camera;
+    if (!o->video.empty()) {
+      if (run.settings.engine != aero::EngineKind::Bullet) {
+        throw std::runtime_error("--video renders the Bullet world: run on the bullet engine");
+      }
+      const std::size_t idx = plugin::camera_aircraft_index(sc, o->video_aircraft);
+      const aero::CameraSpec& cam = sc.aircraft[idx].camera;
+      video = std::make_unique<plugin::VideoFile>(o->video, cam.rate_hz, cv::Size(cam.width_px, cam.height_px));
+      camera = std::make_unique<plugin::CameraRecorder>(
+          sc, idx, [v = video.get()](std::uint64_t, double, const cv::Mat& frame) { v->write(frame); });
+      run.on_step = [c = camera.get()](double t, const std::vector<aero::RigidBodyState>& s) { c->observe(t, s); };
+    }
     const std::vector<control::FlightLog> logs = plugin::run_prepared(run);
     if (run.progress) std::cerr << "\n";
+    if (video) {
+      video->finish();
+      out << sc.aircraft[plugin::camera_aircraft_index(sc, o->video_aircraft)].name << " camera: " << video->frames()
+          << " frames at " << camera->rate_hz() << " Hz -> " << o->video << "\n";
+    }
     for (const auto& log : logs) {
       const std::string path = path_for(o->out, log.name, logs.size());
       write_file_atomically(path, flight_csv(log));

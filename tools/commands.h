@@ -20,5 +20,6 @@ Command add_simulate_command(CLI::App& app);
 Command add_crosscheck_command(CLI::App& app);
 Command add_demo_command(CLI::App& app);
 Command add_upset_study_command(CLI::App& app);
+Command add_render_command(CLI::App& app);
 
 }  // namespace tools

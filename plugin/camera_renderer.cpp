@@ -1,0 +1,373 @@
+#include "plugin/camera_renderer.h"
+
+#include <opencv2/aruco.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace plugin {
+namespace {
+
+using Poly = std::vector<Eigen::Vector3d>;
+
+/// Sutherland-Hodgman against one half-space f(p) = n . p + c >= 0 (convex in, convex out).
+Poly clip(const Poly& in, const Eigen::Vector3d& n, double c) {
+  Poly out;
+  const std::size_t m = in.size();
+  for (std::size_t i = 0; i < m; ++i) {
+    const Eigen::Vector3d& a = in[i];
+    const Eigen::Vector3d& b = in[(i + 1) % m];
+    const double fa = n.dot(a) + c, fb = n.dot(b) + c;
+    if (fa >= 0.0) out.push_back(a);
+    if ((fa >= 0.0) != (fb >= 0.0)) out.push_back(a + (b - a) * (fa / (fa - fb)));
+  }
+  return out;
+}
+
+/// A convex polygon in C, clipped to z >= near, projected, and clipped to the
+/// image grown by `margin` px. Empty when nothing of it is in view.
+std::vector<Eigen::Vector2d> project_clipped(const vision::Intrinsics& k, const Poly& poly_C, double near_m,
+                                             double margin) {
+  Poly p = clip(poly_C, Eigen::Vector3d::UnitZ(), -near_m);
+  if (p.size() < 3) return {};
+  Poly uv;  // (u, v, 0)
+  for (const auto& x : p) uv.emplace_back(k.fx_px * x.x() / x.z() + k.cx_px, k.fy_px * x.y() / x.z() + k.cy_px, 0.0);
+  const double lo = -0.5 - margin;
+  uv = clip(uv, Eigen::Vector3d::UnitX(), -lo);
+  uv = clip(uv, -Eigen::Vector3d::UnitX(), k.width_px - 0.5 + margin);
+  uv = clip(uv, Eigen::Vector3d::UnitY(), -lo);
+  uv = clip(uv, -Eigen::Vector3d::UnitY(), k.height_px - 0.5 + margin);
+  std::vector<Eigen::Vector2d> out;
+  if (uv.size() < 3) return out;
+  for (const auto& q : uv) out.emplace_back(q.x(), q.y());
+  return out;
+}
+
+constexpr int kShift = 4;  // fillConvexPoly's fractional bits
+
+std::vector<cv::Point> fixed_points(const std::vector<Eigen::Vector2d>& uv, double dx, double dy) {
+  std::vector<cv::Point> pts;
+  for (const auto& q : uv) {
+    pts.emplace_back(static_cast<int>(std::lround((q.x() - dx) * (1 << kShift))),
+                     static_cast<int>(std::lround((q.y() - dy) * (1 << kShift))));
+  }
+  return pts;
+}
+
+/// A periodic value-noise tile (octaves of smoothstep-interpolated random
+/// lattices with 4, 8, 16, 32 cells per side, amplitude halving), scaled to
+/// mean 128 and spread +-127.
+cv::Mat make_tile(std::uint64_t seed, int n) {
+  cv::RNG rng(mix_seed(seed, 0x7e47u));
+  cv::Mat acc(n, n, CV_32F, cv::Scalar(0));
+  double amp = 1.0;
+  for (int cells = 4; cells <= 32; cells *= 2, amp *= 0.5) {
+    std::vector<float> lat(static_cast<std::size_t>(cells * cells));
+    for (float& x : lat) x = static_cast<float>(rng.uniform(-1.0, 1.0));
+    const double step = static_cast<double>(cells) / n;
+    for (int y = 0; y < n; ++y) {
+      const double gy = y * step;
+      const int y0 = static_cast<int>(gy) % cells, y1 = (y0 + 1) % cells;
+      double ty = gy - std::floor(gy);
+      ty = ty * ty * (3 - 2 * ty);
+      float* row = acc.ptr<float>(y);
+      for (int x = 0; x < n; ++x) {
+        const double gx = x * step;
+        const int x0 = static_cast<int>(gx) % cells, x1 = (x0 + 1) % cells;
+        double tx = gx - std::floor(gx);
+        tx = tx * tx * (3 - 2 * tx);
+        const double a = lat[static_cast<std::size_t>(y0 * cells + x0)] * (1 - tx) + lat[static_cast<std::size_t>(y0 * cells + x1)] * tx;
+        const double b = lat[static_cast<std::size_t>(y1 * cells + x0)] * (1 - tx) + lat[static_cast<std::size_t>(y1 * cells + x1)] * tx;
+        row[x] += static_cast<float>(amp * (a * (1 - ty) + b * ty));
+      }
+    }
+  }
+  cv::Scalar mean, sd;
+  cv::meanStdDev(acc, mean, sd);
+  double lo, hi;
+  cv::minMaxLoc(acc, &lo, &hi);
+  const double spread = std::max(hi - mean[0], mean[0] - lo);
+  cv::Mat tile;
+  acc.convertTo(tile, CV_8U, 127.0 / std::max(spread, 1e-9), 128.0 - 127.0 * mean[0] / std::max(spread, 1e-9));
+  return tile;
+}
+
+/// Runway image: rows along the runway (row 0 at the end the heading points to), columns across.
+cv::Mat make_runway(const RunwayPaint& r) {
+  const double ppm = std::min(2.0, 4096.0 / r.length_m);  // pixels per metre
+  const int w = std::max(4, static_cast<int>(std::lround(r.width_m * ppm)));
+  const int h = std::max(4, static_cast<int>(std::lround(r.length_m * ppm)));
+  cv::Mat img(h, w, CV_8UC3, cv::Scalar(62, 62, 62));
+  if (!r.markings) return img;
+  const cv::Scalar white(235, 235, 235);
+  auto box = [&](double x0_m, double y0_m, double x1_m, double y1_m) {  // metres from the top-left corner
+    cv::rectangle(img, cv::Point(static_cast<int>(x0_m * ppm), static_cast<int>(y0_m * ppm)),
+                  cv::Point(static_cast<int>(std::ceil(x1_m * ppm)) - 1, static_cast<int>(std::ceil(y1_m * ppm)) - 1),
+                  white, cv::FILLED);
+  };
+  const double W = r.width_m, L = r.length_m;
+  const double line = std::max(0.9, 1.5 / ppm);
+  box(0.0, 0.0, line, L);          // edge lines
+  box(W - line, 0.0, W, L);
+  for (double y = 60.0; y + 30.0 < L - 60.0; y += 50.0) box(0.5 * W - 0.5 * line, y, 0.5 * W + 0.5 * line, y + 30.0);
+  const int bars = 8;                                   // threshold bars, both ends
+  const double bar_w = std::min(1.8, W / (2.5 * bars)), gap = (0.5 * W - 3.0 - bars * bar_w) / bars;
+  for (int i = 0; i < bars; ++i) {
+    for (int side : {-1, 1}) {
+      const double x = 0.5 * W + side * (3.0 + i * (bar_w + gap)) - (side < 0 ? bar_w : 0.0);
+      box(x, 6.0, x + bar_w, std::min(36.0, 0.4 * L));
+      box(x, L - std::min(36.0, 0.4 * L), x + bar_w, L - 6.0);
+    }
+  }
+  return img;
+}
+
+std::array<Eigen::Vector3d, 4> rect_corners(const Eigen::Vector3d& c, double yaw, double along_m, double across_m) {
+  const Eigen::Vector3d up(std::cos(yaw), std::sin(yaw), 0.0), right(-std::sin(yaw), std::cos(yaw), 0.0);
+  const double a = 0.5 * along_m, b = 0.5 * across_m;
+  return {c + a * up - b * right, c + a * up + b * right, c - a * up + b * right, c - a * up - b * right};
+}
+
+void check(bool ok, const std::string& what) {
+  if (!ok) throw std::invalid_argument("CameraRenderer: " + what);
+}
+
+}  // namespace
+
+std::uint64_t mix_seed(std::uint64_t seed, std::uint64_t index) {
+  std::uint64_t z = seed + 0x9e3779b97f4a7c15ULL * (index + 1);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+CameraRenderer::CameraRenderer(vision::Intrinsics k, CameraScene scene, ImageEffects effects)
+    : k_(k), scene_(std::move(scene)), effects_(effects) {
+  k_.validate();
+  check(std::isfinite(scene_.texture_scale_m) && scene_.texture_scale_m > 0, "texture_scale_m must be > 0");
+  check(scene_.texture_contrast >= 0 && scene_.texture_contrast <= 1, "texture_contrast must lie in [0, 1]");
+  check(std::isfinite(scene_.ground_down_m), "ground_down_m must be finite");
+  check(effects_.noise_sigma >= 0 && std::isfinite(effects_.noise_sigma), "noise_sigma must be finite and >= 0");
+  check(effects_.blur_sigma_px >= 0 && std::isfinite(effects_.blur_sigma_px), "blur_sigma_px must be finite and >= 0");
+  check(effects_.exposure > 0 && std::isfinite(effects_.exposure), "exposure must be finite and > 0");
+  tile_ = make_tile(scene_.texture_seed, tile_px);
+  const Eigen::Vector3d down(0.0, 0.0, scene_.ground_down_m);
+  for (const RunwayPaint& r : scene_.runways) {
+    check(r.length_m > 0 && r.width_m > 0 && r.width_m <= r.length_m && std::isfinite(r.length_m),
+          "runway length and width must be > 0, width <= length");
+    const Eigen::Vector3d c(r.center_NE_m.x(), r.center_NE_m.y(), scene_.ground_down_m);
+    patches_.push_back({make_runway(r), rect_corners(c, r.heading_rad, r.length_m, r.width_m)});
+  }
+  const cv::Ptr<cv::aruco::Dictionary> dict = cv::aruco::getPredefinedDictionary(cv::aruco::DICT_4X4_50);
+  constexpr int kModulePx = 8;  // 4 x 4 bits + 1 black border bit each side = 6 modules; + 1 white each side
+  for (const vision::GroundMarker& m : scene_.markers) {
+    check(m.id >= 0 && m.id < 50, "marker id " + std::to_string(m.id) + " is outside DICT_4X4_50 (0..49)");
+    check(m.size_m > 0 && std::isfinite(m.size_m), "marker size_m must be > 0");
+    cv::Mat grey, bordered, bgr;
+    cv::aruco::drawMarker(dict, m.id, 6 * kModulePx, grey, 1);
+    cv::copyMakeBorder(grey, bordered, kModulePx, kModulePx, kModulePx, kModulePx, cv::BORDER_CONSTANT, cv::Scalar(255));
+    cv::cvtColor(bordered, bgr, cv::COLOR_GRAY2BGR);
+    vision::GroundMarker outer = m;
+    outer.center_N_m.z() = scene_.ground_down_m;
+    outer.size_m = m.size_m * 8.0 / 6.0;  // the quiet zone: one module (size / 6) each side
+    patches_.push_back({bgr, outer.corners_N_m()});
+  }
+}
+
+void CameraRenderer::draw_patch(cv::Mat& img, const vision::CameraPose& pose, const Patch& patch) const {
+  Poly poly_C;
+  for (const auto& p : patch.corners_N) poly_C.push_back(pose.R_NC.transpose() * (p - pose.c_N_m));
+  const std::vector<Eigen::Vector2d> uv = project_clipped(k_, poly_C, near_m, 2.0);
+  if (uv.empty()) return;
+  double u0 = 1e300, v0 = 1e300, u1 = -1e300, v1 = -1e300;
+  for (const auto& q : uv) {
+    u0 = std::min(u0, q.x()), u1 = std::max(u1, q.x());
+    v0 = std::min(v0, q.y()), v1 = std::max(v1, q.y());
+  }
+  const int x0 = std::max(0, static_cast<int>(std::floor(u0))), y0 = std::max(0, static_cast<int>(std::floor(v0)));
+  const int x1 = std::min(k_.width_px - 1, static_cast<int>(std::ceil(u1)));
+  const int y1 = std::min(k_.height_px - 1, static_cast<int>(std::ceil(v1)));
+  if (x1 < x0 || y1 < y0) return;
+  const cv::Rect roi(x0, y0, x1 - x0 + 1, y1 - y0 + 1);
+
+  // A: patch pixel (x, y) -> ground (north, east, 1); pixel centres at integers, outer edges at -0.5 and n - 0.5.
+  const int W = patch.image.cols, H = patch.image.rows;
+  const Eigen::Vector3d& tl = patch.corners_N[0];
+  const Eigen::Vector3d ex = (patch.corners_N[1] - tl) / W, ey = (patch.corners_N[3] - tl) / H;
+  const Eigen::Vector3d o = tl + 0.5 * ex + 0.5 * ey;
+  Eigen::Matrix3d A;
+  A << ex.x(), ey.x(), o.x(), ex.y(), ey.y(), o.y(), 0.0, 0.0, 1.0;
+  Eigen::Matrix3d shift = Eigen::Matrix3d::Identity();
+  shift(0, 2) = -x0;
+  shift(1, 2) = -y0;
+  const Eigen::Matrix3d G = shift * vision::ground_homography(k_, pose, scene_.ground_down_m) * A;
+  cv::Mat Gcv(3, 3, CV_64F);
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) Gcv.at<double>(r, c) = G(r, c);
+  cv::Mat warped;
+  cv::warpPerspective(patch.image, warped, Gcv, roi.size(), cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+  cv::Mat mask(roi.size(), CV_8U, cv::Scalar(0));
+  cv::fillConvexPoly(mask, fixed_points(uv, x0, y0), cv::Scalar(255), cv::LINE_8, kShift);
+  warped.copyTo(img(roi), mask);
+}
+
+void CameraRenderer::draw_body(cv::Mat& img, const vision::CameraPose& pose, const RenderBody& b) const {
+  const Eigen::Matrix3d R_CN = pose.R_NC.transpose();
+  if (b.sphere) {
+    const Eigen::Vector3d x = R_CN * (b.p_N_m - pose.c_N_m);
+    if (!(x.z() > b.radius_m + near_m)) return;
+    // OpenCV's fill covers every pixel the outline touches (about half a pixel
+    // beyond it): draw with r - 0.5 so the disc's area is pi r^2.
+    const double r_px =
+        std::max(0.0, k_.fx_px * b.radius_m / std::sqrt(x.z() * x.z() - b.radius_m * b.radius_m) - 0.5);
+    const double u = k_.fx_px * x.x() / x.z() + k_.cx_px, v = k_.fy_px * x.y() / x.z() + k_.cy_px;
+    const double big = 4.0 * (k_.width_px + k_.height_px);
+    if (std::abs(u) > big || std::abs(v) > big || r_px > big) return;
+    cv::circle(img, cv::Point(static_cast<int>(std::lround(u * (1 << kShift))), static_cast<int>(std::lround(v * (1 << kShift)))),
+               static_cast<int>(std::lround(r_px * (1 << kShift))), cv::Scalar(b.colour_bgr[0], b.colour_bgr[1], b.colour_bgr[2]),
+               cv::FILLED, cv::LINE_AA, kShift);
+    return;
+  }
+  const Eigen::Matrix3d R_NB = b.q_NB.normalized().toRotationMatrix();
+  const Eigen::Vector3d& e = b.half_extents_B_m;
+  for (int axis = 0; axis < 3; ++axis) {
+    for (int sign : {-1, 1}) {
+      Eigen::Vector3d n_B = Eigen::Vector3d::Zero();
+      n_B(axis) = sign;
+      const int a1 = (axis + 1) % 3, a2 = (axis + 2) % 3;
+      const Eigen::Vector3d n_N = R_NB * n_B;
+      const Eigen::Vector3d centre_N = b.p_N_m + R_NB * (n_B * e(axis));
+      if (!(n_N.dot(pose.c_N_m - centre_N) > 0.0)) continue;  // back face
+      Poly face_C;
+      for (const auto& [s1, s2] : {std::pair{-1, -1}, std::pair{1, -1}, std::pair{1, 1}, std::pair{-1, 1}}) {
+        Eigen::Vector3d q_B = n_B * e(axis);
+        q_B(a1) = s1 * e(a1);
+        q_B(a2) = s2 * e(a2);
+        face_C.push_back(R_CN * (b.p_N_m + R_NB * q_B - pose.c_N_m));
+      }
+      const auto uv = project_clipped(k_, face_C, near_m, 2.0);
+      if (uv.empty()) continue;
+      const double shade = 0.55 + 0.45 * std::max(0.0, -n_N.z());
+      cv::fillConvexPoly(img, fixed_points(uv, 0.0, 0.0),
+                         cv::Scalar(shade * b.colour_bgr[0], shade * b.colour_bgr[1], shade * b.colour_bgr[2]),
+                         cv::LINE_AA, kShift);
+    }
+  }
+}
+
+cv::Mat CameraRenderer::render(const vision::CameraPose& pose, const std::vector<RenderBody>& bodies,
+                               std::uint64_t frame_index) const {
+  const int W = k_.width_px, H = k_.height_px;
+  cv::Mat img(H, W, CV_8UC3);
+  const double h = scene_.ground_down_m - pose.c_N_m.z();  // height above the ground
+  const Eigen::Vector3d l = vision::horizon_line(k_, pose);
+  const Eigen::Vector3d n_C = pose.R_NC.transpose() * Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d lr = k_.K().transpose().inverse() * n_C;  // n . m = lr . [u v 1]
+  const bool ground_seen = h > 0.0;
+
+  // The ground texture, warped by T H^-1 (T: ground -> tile pixels, origin a whole tile next to the camera).
+  cv::Mat tex;
+  int band0 = H;  // first row that may hold ground (the maximum of l . [u v 1] over the image is at a corner)
+  if (ground_seen) {
+    bool any = false;
+    for (double v : {-0.5, H - 0.5}) {
+      for (double u : {-0.5, W - 0.5}) any = any || l.dot(Eigen::Vector3d(u, v, 1.0)) > -1.0;
+    }
+    if (any && l.y() > 1e-12) {
+      double vmin = 1e300;
+      for (double u : {-0.5, W - 0.5}) vmin = std::min(vmin, (-1.0 - l.x() * u - l.z()) / l.y());
+      band0 = static_cast<int>(std::clamp(std::floor(vmin) - 1.0, 0.0, static_cast<double>(H)));
+    } else if (any) {
+      band0 = 0;
+    }
+  }
+  if (ground_seen && band0 < H) {
+    const double s = tile_px / scene_.texture_scale_m;
+    const double n0 = std::floor(pose.c_N_m.x() / scene_.texture_scale_m) * scene_.texture_scale_m;
+    const double e0 = std::floor(pose.c_N_m.y() / scene_.texture_scale_m) * scene_.texture_scale_m;
+    Eigen::Matrix3d T;
+    T << 0.0, s, -e0 * s, -s, 0.0, n0 * s, 0.0, 0.0, 1.0;
+    Eigen::Matrix3d band = Eigen::Matrix3d::Identity();
+    band(1, 2) = band0;
+    const Eigen::Matrix3d M = T * vision::ground_homography(k_, pose, scene_.ground_down_m).inverse() * band;
+    cv::Mat Mcv(3, 3, CV_64F);
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) Mcv.at<double>(r, c) = M(r, c);
+    cv::warpPerspective(tile_, tex, Mcv, cv::Size(W, H - band0), cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
+                        cv::BORDER_WRAP);
+  }
+
+  // Sky gradient, ground colour x texture (faded with the footprint), anti-aliased horizon.
+  const float f = static_cast<float>(k_.fx_px);
+  const float mu_scale = static_cast<float>((tile_px / scene_.texture_scale_m) / (k_.fx_px * std::max(h, 1e-9)));
+  const float range_lim = static_cast<float>(0.25 * 32000.0 * scene_.texture_scale_m / tile_px);
+  const float contrast = static_cast<float>(scene_.texture_contrast) / 128.0f;
+  const float inv_fx = static_cast<float>(1.0 / k_.fx_px), inv_fy = static_cast<float>(1.0 / k_.fy_px);
+  const float cx = static_cast<float>(k_.cx_px), cy = static_cast<float>(k_.cy_px);
+  const float hf = static_cast<float>(h);
+  float sky_top[3], sky_hor[3], gnd[3];
+  for (int c = 0; c < 3; ++c) {
+    sky_top[c] = scene_.sky_top_bgr[c];
+    sky_hor[c] = scene_.sky_horizon_bgr[c];
+    gnd[c] = scene_.ground_bgr[c];
+  }
+  for (int v = 0; v < H; ++v) {
+    cv::Vec3b* row = img.ptr<cv::Vec3b>(v);
+    const std::uint8_t* trow = (ground_seen && v >= band0 && !tex.empty()) ? tex.ptr<std::uint8_t>(v - band0) : nullptr;
+    const float my = (v - cy) * inv_fy;
+    for (int u = 0; u < W; ++u) {
+      const float d = static_cast<float>(l.x() * u + l.y() * v + l.z());  // signed px distance, > 0 below
+      float sky[3], g[3];
+      const float t = std::clamp(-d / f, 0.0f, 1.0f);
+      for (int c = 0; c < 3; ++c) sky[c] = sky_hor[c] + t * (sky_top[c] - sky_hor[c]);
+      float alpha = ground_seen ? std::clamp(d + 0.5f, 0.0f, 1.0f) : 0.0f;  // ground coverage of the pixel
+      if (alpha > 0.0f) {
+        float factor = 1.0f;
+        if (trow) {
+          const float nm = static_cast<float>(lr.x() * u + lr.y() * v + lr.z());
+          float w = 0.0f;
+          if (nm > 0.0f) {
+            const float mx = (u - cx) * inv_fx;
+            const float r = hf * std::sqrt(mx * mx + my * my + 1.0f) / nm;  // slant range
+            const float mu = mu_scale * r * r;                                // tile px per image px
+            w = std::clamp((8.0f - mu) / 6.0f, 0.0f, 1.0f) * std::clamp((2.0f * range_lim - r) / range_lim, 0.0f, 1.0f);
+          }
+          factor = 1.0f + contrast * w * (static_cast<float>(trow[u]) - 128.0f);
+        }
+        for (int c = 0; c < 3; ++c) g[c] = gnd[c] * factor;
+      } else {
+        g[0] = g[1] = g[2] = 0.0f;
+      }
+      for (int c = 0; c < 3; ++c) {
+        row[u][c] = cv::saturate_cast<std::uint8_t>(alpha * g[c] + (1.0f - alpha) * sky[c]);
+      }
+    }
+  }
+
+  if (ground_seen) {
+    for (const Patch& p : patches_) draw_patch(img, pose, p);
+  }
+
+  std::vector<std::pair<double, const RenderBody*>> order;
+  for (const RenderBody& b : bodies) order.emplace_back((b.p_N_m - pose.c_N_m).squaredNorm(), &b);
+  std::sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  for (const auto& [dist, b] : order) draw_body(img, pose, *b);
+
+  if (effects_.blur_sigma_px > 0.0) cv::GaussianBlur(img, img, cv::Size(0, 0), effects_.blur_sigma_px);
+  if (effects_.exposure != 1.0) img.convertTo(img, -1, effects_.exposure, 0.0);
+  if (effects_.noise_sigma > 0.0) {
+    cv::RNG rng(mix_seed(effects_.seed, frame_index));
+    cv::Mat noise(img.size(), CV_16SC3);
+    rng.fill(noise, cv::RNG::NORMAL, 0.0, effects_.noise_sigma);
+    cv::Mat sum;
+    cv::add(img, noise, sum, cv::noArray(), CV_16S);
+    sum.convertTo(img, CV_8U);
+  }
+  return img;
+}
+
+}  // namespace plugin

@@ -1,0 +1,53 @@
+// The synthetic camera's cost (issue 6 target: render + estimate of one
+// 640 x 480 frame <= 3 ms on one core): one frame of the F-4C's camera over
+// a textured ground with a runway and four markers, OpenCV on one thread.
+#include <benchmark/benchmark.h>
+
+#include <opencv2/core.hpp>
+
+#include "aero/rotation.h"
+#include "plugin/camera_renderer.h"
+
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+struct Setup {
+  vision::Intrinsics k = vision::Intrinsics::from_horizontal_fov(640, 480, 60 * kDeg);
+  vision::CameraMount mount;
+  plugin::CameraScene scene;
+  aero::RigidBodyState s;
+  Setup(double noise) : effects_noise(noise) {
+    cv::setNumThreads(1);
+    mount.R_BC = vision::CameraMount::forward_looking_depressed(10 * kDeg);
+    plugin::RunwayPaint rw;
+    rw.center_NE_m = Eigen::Vector2d(3000, 0);
+    scene.runways.push_back(rw);
+    for (int i = 0; i < 4; ++i) {
+      vision::GroundMarker m;
+      m.id = i;
+      m.center_N_m = Eigen::Vector3d(1000.0 + 500.0 * i, 100.0, 0.0);
+      m.size_m = 30.0;
+      scene.markers.push_back(m);
+    }
+    s.p_N_m = Eigen::Vector3d(0, 0, -500);
+    s.q_NB = aero::quaternion_from_euler({15 * kDeg, 2 * kDeg, 3 * kDeg});
+  }
+  double effects_noise;
+};
+
+void BM_CameraRender640x480(benchmark::State& state) {
+  Setup st(static_cast<double>(state.range(0)));
+  plugin::ImageEffects fx;
+  fx.noise_sigma = st.effects_noise;
+  const plugin::CameraRenderer r(st.k, st.scene, fx);
+  const vision::CameraPose pose = vision::camera_pose(st.s, st.mount);
+  std::uint64_t frame = 0;
+  for (auto _ : state) {
+    cv::Mat img = r.render(pose, {}, frame++);
+    benchmark::DoNotOptimize(img.data);
+  }
+}
+BENCHMARK(BM_CameraRender640x480)->Arg(0)->Arg(3)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
