@@ -15,6 +15,8 @@ struct FlightSample {
   aero::Controls deflections;  ///< held over the step that starts at t_s
   aero::AirData air;           ///< of the air-relative velocity (wind and gust included)
   Eigen::Vector3d gust_B_m_s = Eigen::Vector3d::Zero();
+  /// Values of FlightLog::extra_columns, in that order (empty when there are none).
+  std::vector<double> extra;
 };
 
 /// ok = false stops a run: what happened, when, and where.
@@ -29,6 +31,9 @@ struct FlightLog {
   std::string engine;  ///< "bullet", "native", "linear"
   std::vector<FlightSample> samples;
   RunStatus status;
+  /// Columns beyond the standard ones (e.g. a camera's attitude estimate,
+  /// plugin/camera_vision.h); every sample's `extra` holds one value each.
+  std::vector<std::string> extra_columns;
 };
 
 /// Sample of a state under a chain's held values (air data from its wind and gust).

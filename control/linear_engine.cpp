@@ -35,7 +35,7 @@ FlightLog run_linear(const std::string& name, AircraftChain& chain, const aero::
     throw std::invalid_argument("the linear engine needs a straight-flight trim (the trim has body rates " +
                                 std::to_string(trim.state.w_B_rad_s.norm()) + " rad/s)");
   }
-  FlightLog log{name, "linear", {}, {}};
+  FlightLog log{name, "linear", {}, {}, {}};
   const aero::LinearModel lin = aero::linearize(chain.model(), chain.constants(), trim);
   Eigen::MatrixXd BG(12, 7);
   BG << lin.B, gust_jacobian(chain, trim);

@@ -45,7 +45,7 @@ bool begin_engine_step(FlightLog& log, AircraftChain& chain, const RunOptions& o
 
 FlightLog run_native(const std::string& name, AircraftChain& chain, const aero::RigidBodyState& initial,
                      const NativeOptions& o) {
-  FlightLog log{name, "native", {}, {}};
+  FlightLog log{name, "native", {}, {}, {}};
   log.samples.reserve(static_cast<size_t>(o.steps / std::max(o.log_every, 1) + 2));
   aero::StateVector x = initial.pack();
   auto f = [&chain](double, const aero::StateVector& y) -> aero::StateVector { return chain.derivative(y); };

@@ -34,7 +34,7 @@ std::vector<control::FlightLog> run_bullet(const std::vector<BulletBody>& bodies
       ao.gyroscopic = o.gyroscopic;
       ids.push_back(aw.add_aircraft(b.chain->constants().params.mass, b.initial,
                                     std::make_shared<ChainProvider>(*b.chain), ao));
-      logs.push_back({b.name, "bullet", {}, {}});
+      logs.push_back({b.name, "bullet", {}, {}, {}});
     }
     const double h = o.dt_s / o.substeps;
     const int every = std::max(o.log_every, 1);

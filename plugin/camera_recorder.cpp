@@ -47,6 +47,10 @@ cv::Mat CameraRecorder::render(const std::vector<aero::RigidBodyState>& states, 
   return renderer_.render(vision::camera_pose(states[own_], mount_), others, frame_index);
 }
 
+cv::Mat CameraRecorder::render_alone(const aero::RigidBodyState& own, std::uint64_t frame_index) const {
+  return renderer_.render(vision::camera_pose(own, mount_), {}, frame_index);
+}
+
 void CameraRecorder::observe(double t_s, const std::vector<aero::RigidBodyState>& states) {
   cv::Mat frame;
   while (static_cast<double>(next_frame_) / rate_hz_ <= t_s + 1e-9) {

@@ -31,6 +31,8 @@ class CameraRecorder {
   /// aircraft, then rigid bodies; the camera's own body is not drawn), with
   /// the noise of frame `frame_index`.
   cv::Mat render(const std::vector<aero::RigidBodyState>& states, std::uint64_t frame_index) const;
+  /// The same with no other body in view (engines that keep no shared world).
+  cv::Mat render_alone(const aero::RigidBodyState& own, std::uint64_t frame_index) const;
 
   /// The frame clock: renders and emits every frame due by t_s (see above).
   void observe(double t_s, const std::vector<aero::RigidBodyState>& states);

@@ -46,7 +46,7 @@ VisionLink make_vision_link(const aero::Scenario& sc, std::size_t i, std::shared
                                                                const control::SignalFrame& truth) {
     const control::SignalFrame seen = sensor->measure(t, s, truth);
     const vision::AttitudeEstimate& e = sensor->latest();
-    const VisionRecord r{t, e.phi_rad, e.theta_rad, e.psi_rad, e.attitude_valid, e.heading_valid};
+    const VisionRecord r{t, e.t_capture_s, e.phi_rad, e.theta_rad, e.psi_rad, e.attitude_valid, e.heading_valid};
     if (!records->empty() && records->back().t_s == t) {
       records->back() = r;
     } else {
@@ -59,7 +59,7 @@ VisionLink make_vision_link(const aero::Scenario& sc, std::size_t i, std::shared
 
 const std::vector<std::string>& vision_log_columns() {
   static const std::vector<std::string> c = {"phi_est_rad", "theta_est_rad", "psi_est_rad", "vision_valid",
-                                             "vision_heading_valid"};
+                                             "vision_heading_valid", "vision_t_capture_s"};
   return c;
 }
 
@@ -69,12 +69,12 @@ void append_vision_columns(control::FlightLog& log, const std::vector<VisionReco
   for (control::FlightSample& s : log.samples) {
     while (j < records.size() && records[j].t_s <= s.t_s + 1e-9) ++j;
     if (j == 0) {
-      s.extra.insert(s.extra.end(), {0.0, 0.0, 0.0, 0.0, 0.0});
+      s.extra.insert(s.extra.end(), {0.0, 0.0, 0.0, 0.0, 0.0, 0.0});
       continue;
     }
     const VisionRecord& r = records[j - 1];
     s.extra.insert(s.extra.end(), {r.phi_rad, r.theta_rad, r.psi_rad, r.attitude_valid ? 1.0 : 0.0,
-                                   r.heading_valid ? 1.0 : 0.0});
+                                   r.heading_valid ? 1.0 : 0.0, r.t_capture_s});
   }
 }
 

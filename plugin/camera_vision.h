@@ -6,7 +6,7 @@
 // aircraft's command passes the true signals through
 // (control/controller.h make_command_source). Each call is recorded for the
 // log columns phi_est_rad, theta_est_rad, psi_est_rad, vision_valid,
-// vision_heading_valid.
+// vision_heading_valid, vision_t_capture_s.
 #include <memory>
 #include <string>
 #include <vector>
@@ -29,6 +29,7 @@ struct WorldSnapshot {
 /// The latest available estimate at one command evaluation.
 struct VisionRecord {
   double t_s = 0.0;
+  double t_capture_s = 0.0;  ///< when the estimate's frame was captured
   double phi_rad = 0.0, theta_rad = 0.0, psi_rad = 0.0;
   bool attitude_valid = false, heading_valid = false;
 };
@@ -49,7 +50,8 @@ struct VisionLink {
 VisionLink make_vision_link(const aero::Scenario& sc, std::size_t aircraft_index,
                             std::shared_ptr<const WorldSnapshot> world);
 
-/// phi_est_rad, theta_est_rad, psi_est_rad, vision_valid, vision_heading_valid (1 / 0).
+/// phi_est_rad, theta_est_rad, psi_est_rad, vision_valid, vision_heading_valid (1 / 0),
+/// vision_t_capture_s (the capture time of the estimate's frame).
 const std::vector<std::string>& vision_log_columns();
 
 /// Appends the columns to every sample of `log`: the last record at

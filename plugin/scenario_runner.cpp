@@ -52,6 +52,24 @@ aero::ActuatorSet make_actuators(const aero::ScenarioAircraft& a, const aero::Co
   return aero::ActuatorSet(ac, lags, initial);
 }
 
+/// As control::make_command_source with a SignalSource, but only the
+/// controllers listed in `fed` see its signals; the others see the truth.
+control::CommandSource fed_command_source(control::PilotCommand pilot,
+                                          std::vector<std::shared_ptr<control::SampledController>> controllers,
+                                          const std::vector<int>& fed, const Eigen::Vector3d& wind_N_m_s,
+                                          control::SignalSource signals) {
+  std::vector<bool> sees(controllers.size(), false);
+  for (int i : fed) sees.at(static_cast<std::size_t>(i)) = true;
+  return [pilot = std::move(pilot), controllers = std::move(controllers), sees, wind_N_m_s,
+          signals = std::move(signals)](double t, const aero::RigidBodyState& s) {
+    const control::SignalFrame truth = control::read_signals(s, wind_N_m_s);
+    const control::SignalFrame seen = signals(t, s, truth);
+    aero::Controls u = pilot(t);
+    for (std::size_t i = 0; i < controllers.size(); ++i) u = controllers[i]->step(t, sees[i] ? seen : truth, u);
+    return u;
+  };
+}
+
 }  // namespace
 
 PreparedRun prepare_run(const aero::Scenario& sc, const RunOverrides& ov) {
@@ -78,6 +96,9 @@ PreparedRun prepare_run(const aero::Scenario& sc, const RunOverrides& ov) {
                              "(remove the field)");
   }
   std::uint64_t index = 0;
+  for (const auto& a : sc.aircraft) {
+    if (a.vision.present && !run.world) run.world = std::make_shared<WorldSnapshot>();
+  }
   for (const aero::ScenarioAircraft& a : sc.aircraft) {
     PreparedBody b;
     b.name = a.name;
@@ -108,11 +129,20 @@ PreparedRun prepare_run(const aero::Scenario& sc, const RunOverrides& ov) {
     cc.engine_dt_s = st.dt_s;
     cc.limits = a.aircraft.limits;
     b.controllers = control::make_controllers(a.controllers, cc);
-    b.chain = std::make_unique<control::AircraftChain>(
-        model, p, make_actuators(a, u0),
-        control::make_command_source([inputs, u0](double t) { return inputs.command(t, u0); }, b.controllers,
-                                     p.wind_N_m_s),
-        make_gust(sc.wind.turbulence, sc.wind.turbulence.seed + index++));
+    control::PilotCommand pilot = [inputs, u0](double t) { return inputs.command(t, u0); };
+    control::CommandSource command;
+    if (a.vision.present) {
+      const VisionLink link = make_vision_link(sc, index, run.world);
+      b.vision_sensor = link.sensor;
+      b.vision_records = link.records;
+      command = a.vision.feeds_all ? control::make_command_source(pilot, b.controllers, p.wind_N_m_s, link.source)
+                                   : fed_command_source(pilot, b.controllers, a.vision.feeds, p.wind_N_m_s, link.source);
+    } else {
+      command = control::make_command_source(pilot, b.controllers, p.wind_N_m_s);
+    }
+    b.chain = std::make_unique<control::AircraftChain>(model, p, make_actuators(a, u0), std::move(command),
+                                                       make_gust(sc.wind.turbulence, sc.wind.turbulence.seed + index));
+    ++index;
     run.bodies.push_back(std::move(b));
   }
   for (const aero::ScenarioRigidBody& r : sc.rigid_bodies) {
@@ -147,7 +177,14 @@ std::vector<control::FlightLog> run_prepared(PreparedRun& run) {
       BulletOptions o;
       o.log_every = run.log_every;
       o.progress = run.progress;
-      o.on_step = run.on_step;
+      if (run.world) {
+        o.on_step = [world = run.world, user = run.on_step](double t, const std::vector<aero::RigidBodyState>& s) {
+          world->states = s;
+          if (user) user(t, s);
+        };
+      } else {
+        o.on_step = run.on_step;
+      }
       o.dt_s = st.dt_s;
       o.steps = st.steps;
       o.substeps = st.substeps;
@@ -159,7 +196,8 @@ std::vector<control::FlightLog> run_prepared(PreparedRun& run) {
                                                                           : ContactPolicy::Physical;
       std::vector<BulletBody> bodies;
       for (auto& b : run.bodies) bodies.push_back({b.name, b.chain.get(), b.initial});
-      return run_bullet(bodies, o);
+      logs = run_bullet(bodies, o);
+      break;
     }
     case aero::EngineKind::Native: {
       control::NativeOptions o;
@@ -173,7 +211,7 @@ std::vector<control::FlightLog> run_prepared(PreparedRun& run) {
                          ? control::NativeIntegrator::DormandPrince
                          : control::NativeIntegrator::AdamsBashforthMoulton;
       for (auto& b : run.bodies) logs.push_back(control::run_native(b.name, *b.chain, b.initial, o));
-      return logs;
+      break;
     }
     case aero::EngineKind::Linear: {
       control::RunOptions o;
@@ -189,8 +227,11 @@ std::vector<control::FlightLog> run_prepared(PreparedRun& run) {
         }
         logs.push_back(control::run_linear(b.name, *b.chain, b.trim, o, b.initial));
       }
-      return logs;
+      break;
     }
+  }
+  for (std::size_t i = 0; i < logs.size() && i < run.bodies.size(); ++i) {
+    if (run.bodies[i].vision_records) append_vision_columns(logs[i], *run.bodies[i].vision_records);
   }
   return logs;
 }

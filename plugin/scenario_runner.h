@@ -11,6 +11,7 @@
 #include "control/aircraft_chain.h"
 #include "control/controller.h"
 #include "control/flight_log.h"
+#include "plugin/camera_vision.h"
 
 namespace plugin {
 
@@ -31,6 +32,10 @@ struct PreparedBody {
   bool is_aircraft = true;
   /// The aircraft's controllers, in the order applied (its chain's command runs them).
   std::vector<std::shared_ptr<control::SampledController>> controllers;
+  /// With `vision:`: the camera's attitude sensor the controllers are fed by
+  /// (plugin/camera_vision.h) and its estimates for the log columns.
+  std::shared_ptr<vision::VisionAttitudeSensor> vision_sensor;
+  std::shared_ptr<std::vector<VisionRecord>> vision_records;
 };
 
 struct PreparedRun {
@@ -42,13 +47,17 @@ struct PreparedRun {
   /// std::invalid_argument when it is set for another engine.
   std::function<void(double t_s, const std::vector<aero::RigidBodyState>& states)> on_step;
   std::vector<PreparedBody> bodies;
+  /// Set when an aircraft has `vision:`: the bodies' states the cameras draw
+  /// (the Bullet engine updates it every step).
+  std::shared_ptr<WorldSnapshot> world;
 };
 
 /// Trims and builds every body. Throws std::runtime_error naming the body for
 /// an infeasible trim or invalid settings.
 PreparedRun prepare_run(const aero::Scenario& scenario, const RunOverrides& overrides = {});
 
-/// Runs the prepared bodies on the settings' engine; one log per body.
+/// Runs the prepared bodies on the settings' engine; one log per body. Bodies
+/// with a vision sensor get the log columns of plugin::vision_log_columns().
 /// Throws std::invalid_argument for a combination an engine cannot run
 /// (e.g. rigid bodies on the linear engine).
 std::vector<control::FlightLog> run_prepared(PreparedRun& run);

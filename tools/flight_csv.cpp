@@ -22,6 +22,7 @@ std::string flight_csv(const control::FlightLog& log) {
   std::string out;
   const auto& cols = flight_csv_columns();
   for (size_t i = 0; i < cols.size(); ++i) out += (i ? "," : "") + cols[i];
+  for (const std::string& c : log.extra_columns) out += "," + c;
   out += "\n";
   char buf[32];
   for (const auto& s : log.samples) {
@@ -38,6 +39,15 @@ std::string flight_csv(const control::FlightLog& log) {
     for (size_t i = 0; i < std::size(row); ++i) {
       std::snprintf(buf, sizeof buf, "%.17g", row[i] == 0.0 ? 0.0 : row[i]);  // no "-0"
       out += (i ? "," : "");
+      out += buf;
+    }
+    if (s.extra.size() != log.extra_columns.size()) {
+      throw std::logic_error("flight_csv: a sample has " + std::to_string(s.extra.size()) + " extra values for " +
+                             std::to_string(log.extra_columns.size()) + " extra columns");
+    }
+    for (const double x : s.extra) {
+      std::snprintf(buf, sizeof buf, "%.17g", x == 0.0 ? 0.0 : x);
+      out += ",";
       out += buf;
     }
     out += "\n";

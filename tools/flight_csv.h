@@ -9,7 +9,8 @@
 
 namespace tools {
 
-/// The column names, in order (t_s, north_m, ..., thrust_N, plus the gust).
+/// The column names, in order (t_s, north_m, ..., thrust_N, plus the gust);
+/// a log's extra_columns follow them (e.g. phi_est_rad, ... of a camera-fed run).
 const std::vector<std::string>& flight_csv_columns();
 
 std::string flight_csv(const control::FlightLog& log);

@@ -6,6 +6,7 @@
 #include <opencv2/core.hpp>
 
 #include "aero/rotation.h"
+#include "control/vision/attitude_sensor.h"
 #include "plugin/camera_renderer.h"
 
 namespace {
@@ -49,5 +50,28 @@ void BM_CameraRender640x480(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_CameraRender640x480)->Arg(0)->Arg(3)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+namespace {
+
+// Render + estimate: the renderer's frame through VisionAttitudeSensor::estimate
+// (control/vision/attitude_sensor.h), horizon and combined (landmarks + horizon).
+void BM_CameraRenderAndEstimate640x480(benchmark::State& state) {
+  Setup st(0.0);
+  const plugin::CameraRenderer r(st.k, st.scene);
+  const vision::CameraPose pose = vision::camera_pose(st.s, st.mount);
+  vision::VisionSensorSettings vs;
+  vs.estimator = state.range(0) == 0 ? vision::EstimatorKind::Horizon : vision::EstimatorKind::Combined;
+  const vision::VisionAttitudeSensor sensor(st.k, st.mount, st.scene.markers, 0.0, vs,
+                                            [](double, const aero::RigidBodyState&) { return cv::Mat(); });
+  std::uint64_t frame = 0;
+  for (auto _ : state) {
+    const cv::Mat img = r.render(pose, {}, frame++);
+    const vision::AttitudeEstimate e = sensor.estimate(img);
+    benchmark::DoNotOptimize(e.phi_rad);
+  }
+}
+BENCHMARK(BM_CameraRenderAndEstimate640x480)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
