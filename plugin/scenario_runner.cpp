@@ -82,6 +82,24 @@ aero::ActuatorSet make_actuators(const aero::ScenarioAircraft& a, const aero::Co
   return aero::ActuatorSet(ac, lags, initial);
 }
 
+/// As control::make_command_source with a SignalSource, but only the
+/// controllers listed in `fed` see its signals; the others see the truth.
+control::CommandSource fed_command_source(control::PilotCommand pilot,
+                                          std::vector<std::shared_ptr<control::SampledController>> controllers,
+                                          const std::vector<int>& fed, const Eigen::Vector3d& wind_N_m_s,
+                                          control::SignalSource signals) {
+  std::vector<bool> sees(controllers.size(), false);
+  for (int i : fed) sees.at(static_cast<std::size_t>(i)) = true;
+  return [pilot = std::move(pilot), controllers = std::move(controllers), sees, wind_N_m_s,
+          signals = std::move(signals)](double t, const aero::RigidBodyState& s) {
+    const control::SignalFrame truth = control::read_signals(s, wind_N_m_s);
+    const control::SignalFrame seen = signals(t, s, truth);
+    aero::Controls u = pilot(t);
+    for (std::size_t i = 0; i < controllers.size(); ++i) u = controllers[i]->step(t, sees[i] ? seen : truth, u);
+    return u;
+  };
+}
+
 }  // namespace
 
 PreparedRun prepare_run(const aero::Scenario& sc, const RunOverrides& ov) {
@@ -113,6 +131,9 @@ PreparedRun prepare_run(const aero::Scenario& sc, const RunOverrides& ov) {
                                 "rigid bodies on the bullet or native engine");
   }
   std::uint64_t index = 0;
+  for (const auto& a : sc.aircraft) {
+    if (a.vision.present && !run.world) run.world = std::make_shared<WorldSnapshot>();
+  }
   for (size_t ai = 0; ai < sc.aircraft.size(); ++ai) {
     const aero::ScenarioAircraft& a = sc.aircraft[ai];
     const std::string where = sc.source_file + ": field 'aircraft[" + std::to_string(ai) + "]";
@@ -157,12 +178,21 @@ PreparedRun prepare_run(const aero::Scenario& sc, const RunOverrides& ov) {
     guards.on_validity = st.guards.on_validity == aero::ValidityAction::Stop ? control::ValidityAction::Stop
                                                                             : control::ValidityAction::Warn;
     if (st.guards.max_saturation_s > 0.0) guards.max_saturation_s = st.guards.max_saturation_s;
-    b.chain = std::make_unique<control::AircraftChain>(
-        model, p, make_actuators(a, u0),
-        control::make_command_source([inputs, u0](double t) { return inputs.command(t, u0); }, b.controllers,
-                                     p.wind_N_m_s),
-        make_gust(sc.wind.turbulence, sc.wind.turbulence.seed + index++, st.dt_s));
+    control::PilotCommand pilot = [inputs, u0](double t) { return inputs.command(t, u0); };
+    control::CommandSource command;
+    if (a.vision.present) {
+      const VisionLink link = make_vision_link(sc, index, run.world);
+      b.vision_sensor = link.sensor;
+      b.vision_records = link.records;
+      command = a.vision.feeds_all ? control::make_command_source(pilot, b.controllers, p.wind_N_m_s, link.source)
+                                   : fed_command_source(pilot, b.controllers, a.vision.feeds, p.wind_N_m_s, link.source);
+    } else {
+      command = control::make_command_source(pilot, b.controllers, p.wind_N_m_s);
+    }
+    b.chain = std::make_unique<control::AircraftChain>(model, p, make_actuators(a, u0), std::move(command),
+                                                       make_gust(sc.wind.turbulence, sc.wind.turbulence.seed + index, st.dt_s));
     b.chain->set_guards(guards);
+    ++index;
     run.bodies.push_back(std::move(b));
   }
   for (const aero::ScenarioRigidBody& r : sc.rigid_bodies) {
@@ -188,12 +218,24 @@ std::vector<control::FlightLog> run_prepared(PreparedRun& run) {
   const aero::SimulationSettings& st = run.settings;
   std::vector<control::FlightLog> logs;
   const double ground = st.world.ground.enabled ? st.world.ground.altitude_m : -1e300;
+  if (run.on_step && st.engine != aero::EngineKind::Bullet) {
+    throw std::invalid_argument(std::string("cameras render the Bullet world: run on the bullet engine, not ") +
+                                aero::to_string(st.engine));
+  }
   switch (st.engine) {
     case aero::EngineKind::Bullet: {
       BulletOptions o;
       o.log_every = run.log_every;
       o.progress = run.progress;
       o.stop_requested = run.stop_requested;
+      if (run.world) {
+        o.on_step = [world = run.world, user = run.on_step](double t, const std::vector<aero::RigidBodyState>& s) {
+          world->states = s;
+          if (user) user(t, s);
+        };
+      } else {
+        o.on_step = run.on_step;
+      }
       o.dt_s = st.dt_s;
       o.steps = st.steps;
       o.substeps = st.substeps;
@@ -205,7 +247,8 @@ std::vector<control::FlightLog> run_prepared(PreparedRun& run) {
                                                                           : ContactPolicy::Physical;
       std::vector<BulletBody> bodies;
       for (auto& b : run.bodies) bodies.push_back({b.name, b.chain.get(), b.initial});
-      return run_bullet(bodies, o);
+      logs = run_bullet(bodies, o);
+      break;
     }
     case aero::EngineKind::Native: {
       control::NativeOptions o;
@@ -220,7 +263,7 @@ std::vector<control::FlightLog> run_prepared(PreparedRun& run) {
                          ? control::NativeIntegrator::DormandPrince
                          : control::NativeIntegrator::AdamsBashforthMoulton;
       for (auto& b : run.bodies) logs.push_back(control::run_native(b.name, *b.chain, b.initial, o));
-      return logs;
+      break;
     }
     case aero::EngineKind::Linear: {
       control::RunOptions o;
@@ -237,8 +280,11 @@ std::vector<control::FlightLog> run_prepared(PreparedRun& run) {
         }
         logs.push_back(control::run_linear(b.name, *b.chain, b.trim, o, b.initial));
       }
-      return logs;
+      break;
     }
+  }
+  for (std::size_t i = 0; i < logs.size() && i < run.bodies.size(); ++i) {
+    if (run.bodies[i].vision_records) append_vision_columns(logs[i], *run.bodies[i].vision_records);
   }
   return logs;
 }

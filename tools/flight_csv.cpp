@@ -22,7 +22,14 @@ const std::vector<std::string>& flight_csv_columns() {
 void write_flight_csv(const control::FlightLog& log, const std::function<void(std::string_view)>& sink) {
   std::string line;
   const auto& cols = flight_csv_columns();
+  for (const auto& s : log.samples) {  // checked before anything is written
+    if (s.extra.size() != log.extra_columns.size()) {
+      throw std::logic_error("flight_csv: a sample has " + std::to_string(s.extra.size()) + " extra values for " +
+                             std::to_string(log.extra_columns.size()) + " extra columns");
+    }
+  }
   for (size_t i = 0; i < cols.size(); ++i) line += (i ? "," : "") + cols[i];
+  for (const std::string& c : log.extra_columns) line += "," + c;
   line += "\n";
   sink(line);
   char buf[32];
@@ -41,6 +48,11 @@ void write_flight_csv(const control::FlightLog& log, const std::function<void(st
     for (size_t i = 0; i < std::size(row); ++i) {
       std::snprintf(buf, sizeof buf, "%.17g", row[i] == 0.0 ? 0.0 : row[i]);  // no "-0"
       line += (i ? "," : "");
+      line += buf;
+    }
+    for (const double x : s.extra) {
+      std::snprintf(buf, sizeof buf, "%.17g", x == 0.0 ? 0.0 : x);
+      line += ",";
       line += buf;
     }
     line += "\n";
