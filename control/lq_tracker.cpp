@@ -2,11 +2,15 @@
 // triangular and self-adjoint matrix-vector products (Hessenberg / Schur /
 // tridiagonal reduction). The pragma covers the text of Eigen's headers only
 // (as in control/lqr.cpp), so our own code keeps the warning.
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
+#endif
 
 #include "control/lq_tracker.h"
 

@@ -12,12 +12,16 @@
 //    steady-state discrete Lyapunov solution, which is itself checked against a
 //    numerical Parseval integral of |H_d(e^{jwh})|^2, and the continuous-time
 //    formula Var(x^) = S / (4 d mu), S = sigma^2 h (valid for h << mu).
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <Eigen/Core>
 #include <Eigen/LU>
 #include <unsupported/Eigen/MatrixFunctions>
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
+#endif
 
 #include "control/localization/differentiating_filter.h"
 

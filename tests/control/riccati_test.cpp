@@ -21,12 +21,16 @@
 //    PBH singular value computed by hand.
 // Eigen 3.4 + GCC 12 -O2: false -Wmaybe-uninitialized inside Eigen's headers
 // (see aero/modes.cpp); the pragma covers Eigen's text only.
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
+#endif
 
 #include "control/riccati.h"
 
