@@ -4,11 +4,9 @@
 #include <map>
 #include <string>
 
-#include "tools/commands.h"
-
 namespace tools {
 
-int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
+CliParse parse_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
   CLI::App app{"aerobullet: aircraft aerodynamics and flight control for Bullet"};
   app.require_subcommand(1);
   std::map<std::string, Command> commands;
@@ -22,30 +20,41 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   commands["crosscheck"] = add_crosscheck_command(app);
   commands["demo"] = add_demo_command(app);
   commands["upset-study"] = add_upset_study_command(app);
+  CliParse p;
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {
     out << app.help();
-    return 0;
+    return p;
   } catch (const CLI::CallForAllHelp&) {
     out << app.help("", CLI::AppFormatMode::All);
-    return 0;
+    return p;
   } catch (const CLI::ParseError& e) {
     err << "aerobullet: " << e.what() << "\n";
-    return e.get_exit_code() == 0 ? 2 : e.get_exit_code();
+    p.status = e.get_exit_code() == 0 ? 2 : e.get_exit_code();
+    return p;
   }
-  for (const auto& [name, run] : commands) {
+  for (auto& [name, run] : commands) {
     if (!app.got_subcommand(name)) continue;
-    try {
-      run(out);
-      return 0;
-    } catch (const std::exception& e) {
-      err << "aerobullet " << name << ": " << e.what() << "\n";
-      return 1;
-    }
+    p.subcommand = name;
+    p.run = std::move(run);
+    return p;
   }
   err << "aerobullet: no subcommand\n";
-  return 2;
+  p.status = 2;
+  return p;
+}
+
+int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
+  CliParse p = parse_cli(argc, argv, out, err);
+  if (!p.run) return p.status;
+  try {
+    p.run(out);
+    return 0;
+  } catch (const std::exception& e) {
+    err << "aerobullet " << p.subcommand << ": " << e.what() << "\n";
+    return 1;
+  }
 }
 
 }  // namespace tools
