@@ -12,6 +12,8 @@ endif()
 option(AEROBULLET_BUILD_TESTS "Build the unit tests" ON)
 option(AEROBULLET_BUILD_BENCHMARKS "Build the Google Benchmark suites" ON)
 option(AEROBULLET_WERROR "Treat warnings in the project's own code as errors" OFF)
+# AEROBULLET_SANITIZE (ASan + UBSan everywhere) and AEROBULLET_FUZZ (libFuzzer targets, clang).
+include(cmake/aerobulletSanitizers.cmake)
 
 include(GNUInstallDirs)
 
@@ -34,6 +36,9 @@ add_subdirectory(tools)
 if(AEROBULLET_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(AEROBULLET_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 # ---- install and exported package: find_package(aerobullet) -> aerobullet::aero ...

@@ -30,6 +30,11 @@ endif()
 add_test(NAME PackageConsumer.FindPackageAndLinkAero
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/run_consumer.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(PackageConsumer.FindPackageAndLinkAero PROPERTIES TIMEOUT 300)
+if(AEROBULLET_SANITIZE)
+  # The installed libraries are instrumented: the consumer compiles and links with the same runtime.
+  set_tests_properties(PackageConsumer.FindPackageAndLinkAero PROPERTIES ENVIRONMENT
+    "CXX=${CMAKE_CXX_COMPILER};CXXFLAGS=-fsanitize=address,undefined;LDFLAGS=-fsanitize=address,undefined")
+endif()
 
 # The README's quick start compiles and flies.
 add_test(NAME Example.EmbedAnAircraftInYourBulletWorld
