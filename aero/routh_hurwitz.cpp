@@ -113,12 +113,12 @@ RouthHurwitzResult routh_hurwitz(const Polynomial& p, const RouthHurwitzOptions&
     const int sub = sign_changes(res.first_column, k1 - 1);
     res.imaginary_axis_roots = m - 2 * sub;
     if (res.imaginary_axis_roots < 0) {  // cannot happen in exact arithmetic
-      res.notes.push_back("inconsistent auxiliary-polynomial count (rounding): imaginary-axis count clamped to 0");
+      res.notes.emplace_back("inconsistent auxiliary-polynomial count (rounding): imaginary-axis count clamped to 0");
       res.imaginary_axis_roots = 0;
     }
     res.repeated_symmetric_roots = res.zero_rows.size() > 1;
     if (res.repeated_symmetric_roots)
-      res.notes.push_back("more than one row of zeros: the auxiliary polynomial has repeated roots");
+      res.notes.emplace_back("more than one row of zeros: the auxiliary polynomial has repeated roots");
   }
   res.lhp_roots = n - res.rhp_roots - res.imaginary_axis_roots;
   res.verdict = res.rhp_roots > 0                ? Stability::Unstable

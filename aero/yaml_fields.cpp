@@ -281,7 +281,7 @@ std::string Section::choice(const std::string& key, const std::vector<std::strin
   const YAML::Node& v = e->value;
   if (v.IsNull()) r_.fail(e->key_node.Mark(), field(key), "has no value", use);
   if (!v.IsScalar()) r_.fail(v.Mark(), field(key), "must be one name (" + what + "), got " + describe_kind(v), use);
-  const std::string s = v.Scalar();
+  std::string s = v.Scalar();  // not const: returned (moved) below
   if (std::find(options.begin(), options.end(), s) != options.end()) return s;
   const std::string best = closest(s, options);
   r_.fail(v.Mark(), field(key), "unknown " + what + " '" + s + "'",

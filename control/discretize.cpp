@@ -27,7 +27,7 @@ void check_inputs(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, double dt_
 
 Eigen::MatrixXd exp_checked(const Eigen::MatrixXd& M, double dt_s, const char* who) {
   if (M.size() == 0) return M;
-  const Eigen::MatrixXd E = M.exp();
+  Eigen::MatrixXd E = M.exp();  // not const: returned (moved)
   if (!E.allFinite()) {
     std::ostringstream s;
     s << who << ": e^{A T} overflowed for dt_s = " << dt_s << " (1-norm of the augmented matrix [[A T, B T], ...] = "
