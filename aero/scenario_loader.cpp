@@ -84,7 +84,7 @@ using NameTable = std::map<std::string, int>;
 
 std::string read_name(const Section& s, NameTable& names) {
   const Reader& r = s.reader();
-  const std::string name = s.string("name", true, "add 'name: <id>' (letters, digits, _ . -), unique in the scenario");
+  std::string name = s.string("name", true, "add 'name: <id>' (letters, digits, _ . -), unique in the scenario");  // returned (moved)
   const YAML::Mark m = s.find("name")->value.Mark();
   if (!valid_id(name)) {
     r.fail(m, s.field("name"), "'" + name + "' is not a valid id", "use only letters, digits, '_', '-' and '.'");

@@ -62,7 +62,7 @@ namespace {
 
 // The trigonometry-free R_BW equals thesis (2.16) evaluated at alpha, beta of the same velocity.
 TEST(AirData, RotationFromVelocityEqualsTheEulerForm) {
-  for (const Eigen::Vector3d v : {Eigen::Vector3d(50, 3, 7), Eigen::Vector3d(-20, -5, 30), Eigen::Vector3d(1, 40, -2)}) {
+  for (const Eigen::Vector3d& v : {Eigen::Vector3d(50, 3, 7), Eigen::Vector3d(-20, -5, 30), Eigen::Vector3d(1, 40, -2)}) {
     const aero::AirData a = aero::air_data_from_velocity(v);
     const Eigen::Matrix3d R = aero::rotation_body_from_wind(a.alpha_rad, a.beta_rad);
     EXPECT_LT((aero::rotation_body_from_wind_of(v) - R).norm(), 1e-14);

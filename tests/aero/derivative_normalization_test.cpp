@@ -23,7 +23,7 @@ using D = DimensionalDerivatives;
 
 // ---- thesis example 5.4: F-4C Phantom, Mach 0.6, 10668 m -------------------------------------
 constexpr double kRho = 0.3809, kV0 = 178.0, kMass = 17642.0, kG = 9.81, kAlpha = 0.164;
-constexpr double kIxx = 33898.0, kIyy = 165669.0, kIzz = 189496.0, kIxz = 2952.0;
+constexpr double kIxx = 33898.0, kIzz = 189496.0, kIxz = 2952.0;  // Iyy = 165669 is not needed here
 const ReferenceGeometry kF4cGeometry{49.239, 4.889, 11.787};
 
 CookDerivatives f4c_cook() {
