@@ -283,6 +283,7 @@ std::vector<Mode> modal_analysis(const Eigen::MatrixXd& A, const std::vector<std
     if (*it != roll) { (*it)->mode.name = "spiral"; break; }
 
   std::vector<Mode> out;
+  out.reserve(raw.size());
   for (Raw& rm : raw) out.push_back(std::move(rm.mode));
   std::stable_sort(out.begin(), out.end(), [](const Mode& a, const Mode& b) { return a.wn_rad_s > b.wn_rad_s; });
   return out;

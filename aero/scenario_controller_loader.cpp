@@ -61,7 +61,7 @@ std::vector<std::string> read_names(const Section& s, const std::string& key, co
   for (std::size_t i = 0; i < list->size(); ++i) {
     const YAML::Node n = list->at(i);
     if (!n.IsScalar()) r.fail(list->mark_of(i), list->field(i), "is " + describe_kind(n) + ", not a name", "list names: " + join(known));
-    const std::string name = n.Scalar();
+    const std::string& name = n.Scalar();
     if (std::find(known.begin(), known.end(), name) == known.end()) {
       const std::string near = closest(name, known);
       r.fail(n.Mark(), list->field(i), "unknown name '" + name + "'" + (near.empty() ? "" : " (did you mean '" + near + "'?)"),
@@ -192,7 +192,7 @@ ControllerSpec read_controller(const Reader& r, const YAML::Node& node, const st
   const std::string type = peek(node, "type");
   std::vector<std::string> keys = {"type", "sample_rate_hz"};
   if (type == "sas") {
-    keys.push_back("loops");
+    keys.emplace_back("loops");
   } else if (type == "lqr") {
     for (const char* k : {"subsystem", "states", "inputs", "Q_diag", "R_diag", "discrete", "setpoint"}) keys.emplace_back(k);
   } else if (type == "lq_tracker") {

@@ -214,7 +214,7 @@ std::vector<Eigen::VectorXd> reference_centers(const LqTracker& tracker) {
            "reach in the remaining steps); use the v form";
       throw std::domain_error(s.str());
     }
-    r.push_back(lu.solve(tracker.v[k]));
+    r.emplace_back(lu.solve(tracker.v[k]));
   }
   return r;
 }
