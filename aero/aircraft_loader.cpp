@@ -184,6 +184,7 @@ const std::vector<CookKey> kCookKeys = {
 
 CookDerivatives read_cook(const Section& aero) {
   std::vector<std::string> known;
+  known.reserve(kCookKeys.size());
   for (const auto& k : kCookKeys) known.emplace_back(k.key);
   const Section s = *aero.sub("derivatives", known, "Cook's dimensionless derivatives", true);
   CookDerivatives d;

@@ -107,7 +107,7 @@ DimensionalDerivatives dimensional_from_coefficients(const AeroCoefficients& k, 
   // Wind axes in B at beta = 0 (columns of R_BW, rotation.h): x_W = x_S, z_W = z_S.
   const Eigen::Vector3d xW(ca, 0.0, sa), yW(0.0, 1.0, 0.0), zW(-sa, 0.0, ca);
   // Gradients of V, alpha, beta with respect to v_B = (u, v, w) at the reference.
-  const Eigen::Vector3d dV = xW;
+  const Eigen::Vector3d& dV = xW;
   const Eigen::Vector3d dalpha = zW / V;
   const Eigen::Vector3d dbeta = yW / V;
 

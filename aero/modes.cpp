@@ -142,6 +142,7 @@ std::vector<Mode> modal_analysis(const Eigen::MatrixXd& A, const std::vector<std
                                 std::to_string(V_ref_m_s));
 
   std::vector<StateInfo> info;
+  info.reserve(names.size());
   for (const auto& s : names) info.push_back(info_of(s));
 
   // Kinematic deflation: states whose column vanishes on the remaining states.
@@ -189,7 +190,7 @@ std::vector<Mode> modal_analysis(const Eigen::MatrixXd& A, const std::vector<std
   if (r > 0) {
     Eigen::EigenSolver<Eigen::MatrixXd> es(Arr, /*computeEigenvectors=*/true);
     if (es.info() != Eigen::Success) throw std::runtime_error("modal_analysis: eigenvalue iteration failed");
-    const Eigen::VectorXcd lambda = es.eigenvalues();
+    const Eigen::VectorXcd& lambda = es.eigenvalues();
     const Eigen::MatrixXcd V = es.eigenvectors();
     // Left eigenvectors (rows of V^-1) for the participation factors |l_k x_k|.
     // For lambda != 0 the left eigenvector vanishes on the deflated states.
