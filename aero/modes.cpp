@@ -1,11 +1,15 @@
 // Eigen 3.4 with GCC 12 at -O2 reports a false -Wmaybe-uninitialized inside its
 // triangular matrix-vector product (Hessenberg / Schur reduction). The pragma
 // covers the text of Eigen's headers only, so our own code keeps the warning.
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
+#endif
 
 #include "aero/modes.h"
 
@@ -138,6 +142,7 @@ std::vector<Mode> modal_analysis(const Eigen::MatrixXd& A, const std::vector<std
                                 std::to_string(V_ref_m_s));
 
   std::vector<StateInfo> info;
+  info.reserve(names.size());
   for (const auto& s : names) info.push_back(info_of(s));
 
   // Kinematic deflation: states whose column vanishes on the remaining states.
@@ -185,7 +190,7 @@ std::vector<Mode> modal_analysis(const Eigen::MatrixXd& A, const std::vector<std
   if (r > 0) {
     Eigen::EigenSolver<Eigen::MatrixXd> es(Arr, /*computeEigenvectors=*/true);
     if (es.info() != Eigen::Success) throw std::runtime_error("modal_analysis: eigenvalue iteration failed");
-    const Eigen::VectorXcd lambda = es.eigenvalues();
+    const Eigen::VectorXcd& lambda = es.eigenvalues();
     const Eigen::MatrixXcd V = es.eigenvectors();
     // Left eigenvectors (rows of V^-1) for the participation factors |l_k x_k|.
     // For lambda != 0 the left eigenvector vanishes on the deflated states.
@@ -279,6 +284,7 @@ std::vector<Mode> modal_analysis(const Eigen::MatrixXd& A, const std::vector<std
     if (*it != roll) { (*it)->mode.name = "spiral"; break; }
 
   std::vector<Mode> out;
+  out.reserve(raw.size());
   for (Raw& rm : raw) out.push_back(std::move(rm.mode));
   std::stable_sort(out.begin(), out.end(), [](const Mode& a, const Mode& b) { return a.wn_rad_s > b.wn_rad_s; });
   return out;

@@ -2,11 +2,15 @@
 // triangular and self-adjoint matrix-vector products (Hessenberg / Schur /
 // tridiagonal reduction). The pragma covers the text of Eigen's headers only
 // (as in control/lqr.cpp), so our own code keeps the warning.
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
+#endif
 
 #include "control/lq_tracker.h"
 
@@ -210,7 +214,7 @@ std::vector<Eigen::VectorXd> reference_centers(const LqTracker& tracker) {
            "reach in the remaining steps); use the v form";
       throw std::domain_error(s.str());
     }
-    r.push_back(lu.solve(tracker.v[k]));
+    r.emplace_back(lu.solve(tracker.v[k]));
   }
   return r;
 }
