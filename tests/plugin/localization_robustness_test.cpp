@@ -54,7 +54,7 @@ aero::LocalizationSpec& loc(aero::Scenario& s) {
 }
 
 Flight fly(const std::string& world, const std::function<void(aero::Scenario&)>& edit,
-           aero::EngineKind engine = aero::EngineKind::Bullet) {
+           aero::EngineKind engine = aero::EngineKind::Bullet, bool expect_ok = true) {
   aero::Scenario s = aero::load_scenario(AEROBULLET_SOURCE_DIR "/worlds/" + world);
   if (edit) edit(s);
   plugin::RunOverrides o;
@@ -62,7 +62,9 @@ Flight fly(const std::string& world, const std::function<void(aero::Scenario&)>&
   plugin::PreparedRun run = plugin::prepare_run(s, o);
   Flight f;
   f.log = plugin::run_prepared(run).front();
-  EXPECT_TRUE(f.log.status.ok) << f.log.status.reason;
+  if (expect_ok) {
+    EXPECT_TRUE(f.log.status.ok) << f.log.status.reason;
+  }
   const auto* c = dynamic_cast<const LocalizationFlightController*>(&run.bodies.at(0).controllers.back()->controller());
   EXPECT_NE(c, nullptr);
   if (!c) return f;
@@ -255,27 +257,43 @@ TEST(LocalizationRobustness, TurbulenceAndAngleNoise) {
     const Measures m = measure(f);
     print(std::string("turbulence ") + aero::to_string(level), m);
     EXPECT_TRUE(f.log.status.ok);
+    // Gusts drawn on the 100-Hz step grid (plugin/scenario_runner.cpp): measured stable at every
+    // level (late rates 0.021, 0.026, 0.049 rad/s; drawn per Bullet substep before, moderate and
+    // severe limit-cycled at 0.46-0.52 rad/s).
+    EXPECT_TRUE(m.stable);
     if (level == aero::TurbulenceIntensity::Light) {
       // zero-mean gusts, a loop linear near its path: the steady errors stay those of the nominal flight
-      // (measured within 1 %); moderate and severe: measured a limit cycle (rates 0.46-0.52 rad/s)
-      EXPECT_TRUE(m.stable);
+      // (measured within 1 %)
       const Measures m0 = measure(nominal);
       for (int i = 0; i < 3; ++i) EXPECT_NEAR(m.steady(i), m0.steady(i), 0.05 * m0.steady(i)) << i;
     }
   }
   for (double sigma_deg : {0.01, 0.05, 0.1, 0.2}) {
-    const Flight f = fly(kTurn, [sigma_deg](aero::Scenario& s) {
-      loc(s).measurement_noise.sigma_rad = Eigen::Vector3d::Constant(sigma_deg * kDeg);
-      loc(s).measurement_noise.seed = 7;
-    });
+    const Flight f = fly(
+        kTurn,
+        [sigma_deg](aero::Scenario& s) {
+          loc(s).measurement_noise.sigma_rad = Eigen::Vector3d::Constant(sigma_deg * kDeg);
+          loc(s).measurement_noise.seed = 7;
+        },
+        aero::EngineKind::Bullet, false);
     char name[64];
     std::snprintf(name, sizeof name, "noise sigma %.2f deg", sigma_deg);
     print(name, measure(f));
-    std::printf("   max |x - nominal| = %.3g deg\n", max_diff(f, nominal) / kDeg);
     // The filters' x^'' carries the noise with the gain 1/mu^2 = 4 (localization_belief_test.cpp), and the
     // law passes it to the surfaces with K0 K1: measured, already sigma = 0.01 deg drives the heading
-    // into a limit cycle; the runs stay bounded (saturation).
-    EXPECT_TRUE(f.log.status.ok);
+    // into a limit cycle (bounded by the saturation); from 0.05 deg on the cycle grows until alpha
+    // leaves the model's validity and the run guard stops the flight (measured at 26, 17, 9 s for
+    // 0.05, 0.1, 0.2 deg).
+    if (f.log.status.ok) {
+      std::printf("   max |x - nominal| = %.3g deg\n", max_diff(f, nominal) / kDeg);
+    } else {
+      std::printf("   stopped: %s\n", f.log.status.reason.c_str());
+      EXPECT_NE(f.log.status.reason.find("validity"), std::string::npos) << f.log.status.reason;
+    }
+    if (sigma_deg <= 0.01) {
+      EXPECT_TRUE(f.log.status.ok) << f.log.status.reason;
+    }
+    EXPECT_FALSE(measure(f).stable);
   }
   // All at once with a LOWER loop gain (x0.67, the file's model error): measured stable.
   const Flight all = fly("f4c_localization_robustness.yaml", nullptr);
