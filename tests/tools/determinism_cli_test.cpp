@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "cli_in_process.h"
+#include "test_files.h"
 #include "tools/flight_csv.h"
 
 namespace {
@@ -31,14 +32,8 @@ namespace fs = std::filesystem;
 
 const std::string kWorlds = AEROBULLET_SOURCE_DIR "/worlds";
 
-std::string read(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void write(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
+using test_files::read;
+using test_files::write;
 
 std::vector<std::string> lines_of(const std::string& s) {
   std::vector<std::string> v;
@@ -47,18 +42,9 @@ std::vector<std::string> lines_of(const std::string& s) {
   return v;
 }
 
-class Determinism : public ::testing::Test {
+class Determinism : public test_files::TempDirTest {
  protected:
-  void SetUp() override {
-    std::string templ = (fs::temp_directory_path() / "aerobullet-determinism-test-XXXXXX").string();
-    ASSERT_NE(::mkdtemp(templ.data()), nullptr);
-    dir = templ;
-  }
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(dir, ec);
-  }
-  std::string path(const std::string& name) const { return (dir / name).string(); }
+  Determinism() : TempDirTest("aerobullet-determinism-test") {}
 
   // The demo's pulse with a steady wind and Dryden turbulence of the given seed, 20 s.
   std::string turbulent_scenario(const std::string& name, int seed, int log_every = 2, bool turbulence = true) const {
@@ -91,7 +77,6 @@ class Determinism : public ::testing::Test {
     return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
   }
 
-  fs::path dir;
 };
 
 // GIVEN turbulence from seed 42 WHEN each engine flies it twice (two processes)

@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "cli_in_process.h"
+#include "test_files.h"
 #include "tools/atomic_file.h"
 #include "tools/flight_csv.h"
 #include "tools/interrupt.h"
@@ -39,27 +40,10 @@ namespace fs = std::filesystem;
 const std::string kWorlds = AEROBULLET_SOURCE_DIR "/worlds";
 const std::string kOneHour = kWorlds + "/f4c_one_hour_sas.yaml";
 
-std::string read(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void write(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
-
-std::vector<std::string> names_in(const fs::path& dir) {
-  std::vector<std::string> names;
-  for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
-  std::sort(names.begin(), names.end());
-  return names;
-}
-
-std::string joined(const std::vector<std::string>& v) {
-  std::string s;
-  for (const auto& x : v) s += x + " ";
-  return s;
-}
+using test_files::joined;
+using test_files::names_in;
+using test_files::read;
+using test_files::write;
 
 // The last line of a stderr that may hold "\r"-updated progress before it.
 std::string last_line(const std::string& err) {
@@ -69,18 +53,16 @@ std::string last_line(const std::string& err) {
   return at == std::string::npos ? s : s.substr(at + 1);
 }
 
-class InterruptCli : public ::testing::Test {
+class InterruptCli : public test_files::TempDirTest {
  protected:
+  InterruptCli() : TempDirTest("aerobullet-interrupt-test") {}
   void SetUp() override {
-    std::string templ = (fs::temp_directory_path() / "aerobullet-interrupt-test-XXXXXX").string();
-    ASSERT_NE(::mkdtemp(templ.data()), nullptr);
-    dir = templ;
+    TempDirTest::SetUp();
     fs::create_directory(dir / "out");
   }
   void TearDown() override {
     tools::clear_interrupt();
-    std::error_code ec;
-    fs::remove_all(dir, ec);
+    TempDirTest::TearDown();
   }
   std::string out(const std::string& name) const { return (dir / "out" / name).string(); }
 
@@ -138,7 +120,6 @@ class InterruptCli : public ::testing::Test {
     EXPECT_LE(t.rows.back()[0], t_end_s);
   }
 
-  fs::path dir;
 };
 
 // GIVEN a one-hour Bullet run WHEN SIGINT arrives while it computes THEN exit

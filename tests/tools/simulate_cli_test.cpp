@@ -23,6 +23,7 @@
 #include "aero/scenario_loader.h"
 #include "plugin/scenario_runner.h"
 #include "cli_in_process.h"
+#include "test_files.h"
 #include "tools/cli.h"
 #include "tools/flight_csv.h"
 
@@ -35,27 +36,10 @@ const std::string kRecovery = kWorlds + "/f4c_step_and_recovery.yaml";
 
 CliRun cli(std::vector<std::string> args) { return run_cli_in_process(std::move(args)); }
 
-std::string read(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void write(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
-
-std::vector<std::string> names_in(const fs::path& dir) {
-  std::vector<std::string> names;
-  for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
-  std::sort(names.begin(), names.end());
-  return names;
-}
-
-std::string joined(const std::vector<std::string>& v) {
-  std::string s;
-  for (const auto& x : v) s += x + " ";
-  return s;
-}
+using test_files::joined;
+using test_files::names_in;
+using test_files::read;
+using test_files::write;
 
 // PNG signature (ISO/IEC 15948, 5.2): 89 50 4E 47 0D 0A 1A 0A.
 bool is_png(const std::string& bytes) { return bytes.rfind(std::string("\x89PNG\r\n\x1a\n", 8), 0) == 0; }
@@ -63,18 +47,9 @@ bool is_png(const std::string& bytes) { return bytes.rfind(std::string("\x89PNG\
 long lines_in(const std::string& s) { return std::count(s.begin(), s.end(), '\n'); }
 
 // A fresh directory per test, removed afterwards.
-class SimulateCli : public ::testing::Test {
+class SimulateCli : public test_files::TempDirTest {
  protected:
-  void SetUp() override {
-    std::string templ = (fs::temp_directory_path() / "aerobullet-simulate-test-XXXXXX").string();
-    ASSERT_NE(::mkdtemp(templ.data()), nullptr);
-    dir = templ;
-  }
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(dir, ec);
-  }
-  std::string path(const std::string& name) const { return (dir / name).string(); }
+  SimulateCli() : TempDirTest("aerobullet-simulate-test") {}
   // A copy of a scenario in this test's directory, its aircraft file made absolute.
   std::string copy_scenario(const std::string& from, const std::string& name) const {
     std::string text = read(from);
@@ -86,7 +61,6 @@ class SimulateCli : public ::testing::Test {
     write(dir / name, text);
     return path(name);
   }
-  fs::path dir;
 };
 
 // The binary, for exit codes: status and stderr.
