@@ -3,6 +3,7 @@
 // Each test names its independent truth (closed-form discrete sums of
 // semi-implicit Euler, conservation laws, an RK4 reference integration of
 // Euler's equations, counting).
+#include "bullet_test_world.h"
 #include "plugin/aero_world.h"
 
 #include "aero/aircraft.h"
@@ -31,13 +32,7 @@ using plugin::WrenchProvider;
 
 constexpr double kG = 9.80665;
 
-struct Bullet {
-  btDefaultCollisionConfiguration config;
-  btCollisionDispatcher dispatcher{&config};
-  btDbvtBroadphase broadphase;
-  btSequentialImpulseConstraintSolver solver;
-  btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
-};
+using test_bullet::Bullet;
 
 // F-4C inertia (thesis data, as in world_frame_test.cpp), kg m^2.
 aero::MassProperties f4c_mass() {

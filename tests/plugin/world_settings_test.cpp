@@ -3,6 +3,7 @@
 // touch only the broadphase's leaf sizes, the AABB sweep of CCD and the
 // rendering interpolation, so trajectories must agree bit for bit without
 // contacts, and a resting contact must settle at the same height.
+#include "bullet_test_world.h"
 #include "plugin/world_settings.h"
 
 #include "plugin/aero_world.h"
@@ -22,13 +23,7 @@ using plugin::UpAxis;
 
 constexpr double kG = 9.80665;
 
-struct Bullet {
-  btDefaultCollisionConfiguration config;
-  btCollisionDispatcher dispatcher{&config};
-  btDbvtBroadphase broadphase;
-  btSequentialImpulseConstraintSolver solver;
-  btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
-};
+using test_bullet::Bullet;
 
 aero::MassProperties mass() {
   aero::MassProperties m;

@@ -111,8 +111,10 @@ class InterruptCli : public test_files::TempDirTest {
     ASSERT_EQ(text.back(), '\n') << "the last row is cut";
     const tools::CsvTable t = tools::parse_csv(text);  // throws on a row of the wrong width
     EXPECT_EQ(t.columns, tools::flight_csv_columns());
-    ASSERT_GE(t.rows.size(), 1u);
+    // A stop before the first step is logged leaves the header alone: still a
+    // whole file (seen under load on the native engine, which is fast to start).
     EXPECT_LT(t.rows.size(), 3601u) << "the run was not stopped";
+    if (t.rows.empty()) return;
     for (size_t i = 0; i < t.rows.size(); ++i) {
       EXPECT_NEAR(t.rows[i][0], static_cast<double>(i), 1e-9) << "row " << i;
       for (double v : t.rows[i]) EXPECT_TRUE(std::isfinite(v)) << "row " << i;
