@@ -1,16 +1,4 @@
-// Eigen 3.4 with GCC 12 at -O2 reports a false -Wmaybe-uninitialized inside its
-// triangular and self-adjoint matrix-vector products (Hessenberg / Schur /
-// tridiagonal reduction). The pragma covers the text of Eigen's headers only
-// (as in control/lqr.cpp), so our own code keeps the warning.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#endif
-#include <Eigen/Core>
-#include <Eigen/Eigenvalues>
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic pop
-#endif
+#include "aero/eigen_dense.h"
 
 #include "control/lq_tracker.h"
 
@@ -25,15 +13,13 @@
 #include <unordered_set>
 
 #include "control/lqr.h"
+#include "control/matrix_checks.h"
 
 namespace control {
 namespace {
 
-std::string dims(const Eigen::MatrixXd& M) { return std::to_string(M.rows()) + "x" + std::to_string(M.cols()); }
-
-[[noreturn]] void fail(const char* who, const std::string& what) {
-  throw std::invalid_argument(std::string(who) + ": " + what);
-}
+using checks::dims;
+using checks::fail;
 
 std::string indexed(const char* name, std::size_t k) { return std::string(name) + "[" + std::to_string(k) + "]"; }
 
@@ -54,45 +40,16 @@ void check_square(const char* who, const Eigen::MatrixXd& M, Eigen::Index n, con
   if (!M.allFinite()) fail(who, name + " has a non-finite (NaN or infinite) entry");
 }
 
-void check_symmetric(const char* who, const Eigen::MatrixXd& M, const std::string& name) {
-  const double scale = std::max(1.0, M.cwiseAbs().maxCoeff());
-  const double asym = (M - M.transpose()).cwiseAbs().maxCoeff();
-  if (asym > 1e-10 * scale) {
-    std::ostringstream s;
-    s << name << " must be symmetric, but max |" << name << " - " << name << "^T| = " << asym;
-    fail(who, s.str());
-  }
-}
-
-Eigen::VectorXd eigenvalues_sym(const Eigen::MatrixXd& M) {
-  return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(0.5 * (M + M.transpose()), Eigen::EigenvaluesOnly)
-      .eigenvalues();
-}
-
 // A state weight: n x n, finite, symmetric >= 0 (tolerances as riccati.h).
 void check_state_weight(const char* who, const Eigen::MatrixXd& M, Eigen::Index n, const std::string& name) {
   check_square(who, M, n, name, "like A");
-  check_symmetric(who, M, name);
-  const Eigen::VectorXd ev = eigenvalues_sym(M);
-  if (ev.minCoeff() < -1e-10 * std::max(1.0, ev.cwiseAbs().maxCoeff())) {
-    std::ostringstream s;
-    s << name << " must be positive semidefinite, but its smallest eigenvalue is " << ev.minCoeff();
-    fail(who, s.str());
-  }
+  checks::check_psd(who, M, name);
 }
 
 // An input weight: m x m, finite, symmetric > 0.
 void check_input_weight(const char* who, const Eigen::MatrixXd& M, Eigen::Index m, const std::string& name) {
   check_square(who, M, m, name, "B has that many columns");
-  check_symmetric(who, M, name);
-  const Eigen::VectorXd ev = eigenvalues_sym(M);
-  const double lmax = ev.cwiseAbs().maxCoeff();
-  if (!(ev.minCoeff() > 1e-12 * lmax) || lmax == 0.0) {
-    std::ostringstream s;
-    s << name << " must be positive definite, but its smallest eigenvalue is " << ev.minCoeff() << " (largest "
-      << lmax << ")";
-    fail(who, s.str());
-  }
+  checks::check_pd(who, M, name);
 }
 
 void check_vector(const char* who, const Eigen::VectorXd& x, Eigen::Index n, const std::string& name) {
@@ -108,7 +65,7 @@ void check_reference(const char* who, const std::vector<Eigen::VectorXd>& x_ref,
   for (std::size_t k = 0; k < x_ref.size(); ++k) check_vector(who, x_ref[k], n, indexed("x_ref", k));
 }
 
-Eigen::MatrixXd sym(const Eigen::MatrixXd& M) { return 0.5 * (M + M.transpose()); }
+using checks::symmetrized;
 
 // The backward sweep on validated, symmetrized data. Q(k) for k = 0..N, R(k) for k = 0..N-1.
 LqTracker sweep(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
@@ -132,7 +89,7 @@ LqTracker sweep(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
     const Eigen::VectorXd Btv = B.transpose() * v1;
     Eigen::MatrixXd K = M.solve(BtS * A);
     Eigen::VectorXd uff = M.solve(Btv);
-    t.S[k] = sym(A.transpose() * S1 * A - (BtS * A).transpose() * K + Q(k));
+    t.S[k] = symmetrized(A.transpose() * S1 * A - (BtS * A).transpose() * K + Q(k));
     t.v[k] = (A - B * K).transpose() * v1 + Q(k) * xbar[k];
     t.c[k] = t.c[k + 1] + xbar[k].dot(Q(k) * xbar[k]) - Btv.dot(uff);
     t.K[k] = std::move(K);
@@ -172,7 +129,7 @@ LqTracker lq_tracker(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const E
   if (N < 1) fail(who, "horizon N = " + std::to_string(N) + " must be >= 1");
   const auto n_steps = static_cast<std::size_t>(N);
   check_reference(who, x_ref, n_steps, A.rows());
-  const Eigen::MatrixXd Qs = sym(Q), Qfs = sym(Q_f), Rs = sym(R);
+  const Eigen::MatrixXd Qs = symmetrized(Q), Qfs = symmetrized(Q_f), Rs = symmetrized(R);
   return sweep(
       A, B, [&](std::size_t k) -> const Eigen::MatrixXd& { return k == n_steps ? Qfs : Qs; },
       [&](std::size_t) -> const Eigen::MatrixXd& { return Rs; }, x_ref, n_steps);
@@ -191,11 +148,11 @@ LqTracker lq_tracker(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const s
   std::vector<Eigen::MatrixXd> Qs(N + 1), Rs(N);
   for (std::size_t k = 0; k <= N; ++k) {
     check_state_weight(who, Q_seq[k], A.rows(), indexed("Q_seq", k));
-    Qs[k] = sym(Q_seq[k]);
+    Qs[k] = symmetrized(Q_seq[k]);
   }
   for (std::size_t k = 0; k < N; ++k) {
     check_input_weight(who, R_seq[k], B.cols(), indexed("R_seq", k));
-    Rs[k] = sym(R_seq[k]);
+    Rs[k] = symmetrized(R_seq[k]);
   }
   return sweep(
       A, B, [&](std::size_t k) -> const Eigen::MatrixXd& { return Qs[k]; },
@@ -247,8 +204,8 @@ SteadyStateLqTracker steady_state_lq_tracker(const Eigen::MatrixXd& A, const Eig
   t.W = d.K;
   t.S = d.S;
   t.closed_loop_poles = d.closed_loop_poles;
-  const Eigen::MatrixXd G = steady_state_adjoint_gain(A - B * d.K, sym(Q));
-  const Eigen::LLT<Eigen::MatrixXd> M(sym(R) + B.transpose() * d.S * B);
+  const Eigen::MatrixXd G = steady_state_adjoint_gain(A - B * d.K, symmetrized(Q));
+  const Eigen::LLT<Eigen::MatrixXd> M(symmetrized(R) + B.transpose() * d.S * B);
   t.H = M.solve(B.transpose() * G);
   return t;
 }

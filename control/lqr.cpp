@@ -1,17 +1,4 @@
-// Eigen 3.4 with GCC 12 at -O2 reports a false -Wmaybe-uninitialized inside its
-// triangular and self-adjoint matrix-vector products (Hessenberg / Schur /
-// tridiagonal reduction). The pragma covers the text of Eigen's headers only
-// (as in aero/modes.cpp), so our own code keeps the warning.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#endif
-#include <Eigen/Core>
-#include <Eigen/Eigenvalues>
-#include <Eigen/SVD>
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic pop
-#endif
+#include "aero/eigen_dense.h"
 
 #include "control/lqr.h"
 

@@ -1,26 +1,9 @@
-// Eigen 3.4 with GCC 12 at -O2 reports a false -Wmaybe-uninitialized inside its
-// triangular and self-adjoint matrix-vector products (Hessenberg / Schur /
-// tridiagonal reduction). The pragma covers the text of Eigen's headers only
-// (as in aero/modes.cpp), so our own code keeps the warning.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#endif
-#include <Eigen/Core>
-#include <Eigen/Eigenvalues>
-#include <Eigen/SVD>
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic pop
-#endif
+#include "aero/eigen_dense.h"
 
 #include "control/riccati.h"
 
-#include <Eigen/Cholesky>
-#include <Eigen/Eigenvalues>
-#include <Eigen/LU>
-#include <Eigen/Householder>
-#include <Eigen/QR>
-#include <Eigen/SVD>
+#include "control/matrix_checks.h"
+
 #include <cmath>
 #include <complex>
 #include <limits>
@@ -33,11 +16,9 @@
 namespace control {
 namespace {
 
-std::string dims(const Eigen::MatrixXd& M) { return std::to_string(M.rows()) + "x" + std::to_string(M.cols()); }
-
-[[noreturn]] void fail(const char* who, const std::string& what) {
-  throw std::invalid_argument(std::string(who) + ": " + what);
-}
+using checks::dims;
+using checks::fail;
+using checks::symmetrized;
 
 void check_sizes(const char* who, const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& Q,
                  const Eigen::MatrixXd& R) {
@@ -54,127 +35,14 @@ void check_sizes(const char* who, const Eigen::MatrixXd& A, const Eigen::MatrixX
     if (!M->allFinite()) fail(who, std::string(name) + " has a non-finite (NaN or infinite) entry");
 }
 
-void check_symmetric(const char* who, const Eigen::MatrixXd& M, const char* name) {
-  const double scale = std::max(1.0, M.cwiseAbs().maxCoeff());
-  const double asym = (M - M.transpose()).cwiseAbs().maxCoeff();
-  if (asym > 1e-10 * scale) {
-    std::ostringstream s;
-    s << name << " must be symmetric, but max |" << name << " - " << name << "^T| = " << asym;
-    fail(who, s.str());
-  }
-}
-
-// Eigenvalues of a symmetric matrix; a diagonal matrix (the usual weights) is its own answer.
-Eigen::VectorXd symmetric_eigenvalues(const Eigen::MatrixXd& M) {
-  bool diagonal = true;
-  for (Eigen::Index j = 0; j < M.cols() && diagonal; ++j)
-    for (Eigen::Index i = 0; i < M.rows(); ++i)
-      if (i != j && M(i, j) != 0.0) {
-        diagonal = false;
-        break;
-      }
-  if (diagonal) return M.diagonal();
-  return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(M, Eigen::EigenvaluesOnly).eigenvalues();
-}
-
-// Q symmetric >= 0.
-void check_psd(const char* who, const Eigen::MatrixXd& M, const char* name) {
-  check_symmetric(who, M, name);
-  const Eigen::VectorXd ev = symmetric_eigenvalues(M);
-  const double scale = std::max(1.0, ev.cwiseAbs().maxCoeff());
-  if (ev.minCoeff() < -1e-10 * scale) {
-    std::ostringstream s;
-    s << name << " must be positive semidefinite, but its smallest eigenvalue is " << ev.minCoeff();
-    fail(who, s.str());
-  }
-}
-
-// R symmetric > 0.
-void check_pd(const char* who, const Eigen::MatrixXd& R) {
-  check_symmetric(who, R, "R");
-  const Eigen::VectorXd ev = symmetric_eigenvalues(R);
-  const double lmax = ev.cwiseAbs().maxCoeff();
-  if (!(ev.minCoeff() > 1e-12 * lmax) || lmax == 0.0) {
-    std::ostringstream s;
-    s << "R must be positive definite, but its smallest eigenvalue is " << ev.minCoeff() << " (largest " << lmax
-      << ")";
-    fail(who, s.str());
-  }
-}
-
-// Smallest singular value of the wide M (n x (n + m)) when it may be <= thr;
-// otherwise any lower bound of it above thr.  sigma(M) = sigma(R) for the QR
-// factorization M^H = Q R (R n x n), and sigma_min(R) = 1 / |R^{-1}|_2 >=
-// 1 / |R^{-1}|_F: one Householder QR and a triangular inverse decide the
-// usual, clearly controllable case; the Jacobi SVD runs only when the bound
-// is <= thr (sigma_min < sqrt(n) thr).  Both are backward stable, errors
-// ~ eps |M| << thr.
-template <class Matrix>
-double smallest_singular_value_unless_above(const Matrix& M, double thr) {
-  using Dense = Eigen::Matrix<typename Matrix::Scalar, Eigen::Dynamic, Eigen::Dynamic>;
-  const Eigen::Index n = M.rows();
-  const Eigen::HouseholderQR<Dense> qr(M.adjoint());
-  const Dense R = qr.matrixQR().topRows(n).template triangularView<Eigen::Upper>();
-  const Dense R_inv = R.template triangularView<Eigen::Upper>().solve(Dense::Identity(n, n));
-  const double bound = 1.0 / R_inv.norm();
-  if (std::isfinite(bound) && bound > thr) return bound;
-  return Eigen::JacobiSVD<Dense>(M).singularValues()(n - 1);
-}
-
-// PBH test on the eigenvalues that need stabilizing.
-void check_stabilizable(const char* who, const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, bool discrete) {
-  const Eigen::Index n = A.rows(), m = B.cols();
-  Eigen::EigenSolver<Eigen::MatrixXd> es(A, false);
-  if (es.info() != Eigen::Success) throw std::runtime_error(std::string(who) + ": eigenvalues of A did not converge");
-  // The 2-norms (each a symmetric eigenproblem) only when needed: |A|_2 <= |A|_F, so an
-  // eigenvalue with Re lambda < -1e-9 max(1, |A|_F) needs no test.
-  const double a_frobenius = std::max(1.0, A.norm());
-  double a_norm = -1.0, ab_norm = -1.0;
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const std::complex<double> lambda = es.eigenvalues()(i);
-    bool needs = discrete ? std::abs(lambda) >= 1.0 - 1e-9 : lambda.real() >= -1e-9 * a_frobenius;
-    if (needs && !discrete) {
-      if (a_norm < 0.0) a_norm = std::max(1.0, A.operatorNorm());
-      needs = lambda.real() >= -1e-9 * a_norm;
-    }
-    // A conjugate pair has the same rank test: do the one with imag >= 0; a real
-    // eigenvalue in real arithmetic (cheaper).
-    if (!needs || lambda.imag() < 0.0) continue;
-    if (ab_norm < 0.0) {
-      Eigen::MatrixXd AB(n, n + m);
-      AB << A, B;
-      ab_norm = std::max(1.0, AB.operatorNorm());
-    }
-    double smin = 0.0;
-    const double thr = 1e-9 * ab_norm;
-    if (lambda.imag() == 0.0) {
-      Eigen::MatrixXd M(n, n + m);
-      M << A - lambda.real() * Eigen::MatrixXd::Identity(n, n), B;
-      smin = smallest_singular_value_unless_above(M, thr);
-    } else {
-      Eigen::MatrixXcd M(n, n + m);
-      M << A.cast<std::complex<double>>() - lambda * Eigen::MatrixXcd::Identity(n, n), B.cast<std::complex<double>>();
-      smin = smallest_singular_value_unless_above(M, thr);
-    }
-    if (smin <= thr) {
-      std::ostringstream s;
-      s << "(A, B) is not stabilizable: the eigenvalue " << lambda.real() << (lambda.imag() < 0 ? " - " : " + ")
-        << std::abs(lambda.imag()) << "i of A, " << (discrete ? "|lambda| >= 1" : "Re lambda >= 0")
-        << ", is uncontrollable (PBH: smallest singular value of [A - lambda I, B] = " << smin << ")";
-      fail(who, s.str());
-    }
-  }
-}
-
 void check_all(const char* who, const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& Q,
                const Eigen::MatrixXd& R, bool discrete) {
   check_sizes(who, A, B, Q, R);
-  check_psd(who, Q, "Q");
-  check_pd(who, R);
-  check_stabilizable(who, A, B, discrete);
+  checks::check_psd(who, Q, "Q");
+  checks::check_pd(who, R, "R");
+  checks::check_stabilizable(who, A, B, discrete);
 }
 
-Eigen::MatrixXd sym(const Eigen::MatrixXd& M) { return 0.5 * (M + M.transpose()); }
 
 // G = B R^{-1} B^T via the Cholesky factor of R.
 Eigen::MatrixXd gain_matrix(const Eigen::MatrixXd& B, const Eigen::MatrixXd& R) {
@@ -299,9 +167,9 @@ RiccatiSolution solve_care(const Eigen::MatrixXd& A_in, const Eigen::MatrixXd& B
   constexpr const char* who = "solve_care";
   check_all(who, A_in, B, Q_in, R_in, false);
   const Eigen::MatrixXd& A = A_in;
-  const Eigen::MatrixXd Q = sym(Q_in), R = sym(R_in);
+  const Eigen::MatrixXd Q = symmetrized(Q_in), R = symmetrized(R_in);
   const Eigen::Index n = A.rows();
-  const Eigen::MatrixXd G = sym(gain_matrix(B, R));
+  const Eigen::MatrixXd G = symmetrized(gain_matrix(B, R));
 
   Eigen::MatrixXd Z(2 * n, 2 * n);
   Z << A, -G, -Q, -A.transpose();
@@ -359,7 +227,7 @@ RiccatiSolution solve_care(const Eigen::MatrixXd& A_in, const Eigen::MatrixXd& B
   rhs << -(Z.topLeftCorner(n, n) + Eigen::MatrixXd::Identity(n, n)), -Z.bottomLeftCorner(n, n);
   const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(lhs);
   if (qr.rank() < n) no_solution(who, "the stable invariant subspace of the Hamiltonian is not a graph [I; X]");
-  sol.X = sym(qr.solve(rhs));
+  sol.X = symmetrized(qr.solve(rhs));
 
   const double q_norm = Q.norm();
   auto evaluate = [&](const Eigen::MatrixXd& X, double& residual) {
@@ -379,7 +247,7 @@ RiccatiSolution solve_care(const Eigen::MatrixXd& A_in, const Eigen::MatrixXd& B
   for (int step = 0; step < 4 && sol.relative_residual > 1e-13; ++step) {
     Eigen::MatrixXd E;
     if (!solve_lyapunov(A - G * sol.X, -res, E)) break;
-    const Eigen::MatrixXd X1 = sym(sol.X + E);
+    const Eigen::MatrixXd X1 = symmetrized(sol.X + E);
     double r1 = 0.0;
     auto [res1, rel1] = evaluate(X1, r1);
     if (!(rel1 < sol.relative_residual)) break;
@@ -396,10 +264,10 @@ RiccatiSolution solve_dare(const Eigen::MatrixXd& A_in, const Eigen::MatrixXd& B
                            const Eigen::MatrixXd& R_in) {
   constexpr const char* who = "solve_dare";
   check_all(who, A_in, B, Q_in, R_in, true);
-  const Eigen::MatrixXd Q = sym(Q_in), R = sym(R_in);
+  const Eigen::MatrixXd Q = symmetrized(Q_in), R = symmetrized(R_in);
   const Eigen::Index n = A_in.rows();
   const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(n, n);
-  const Eigen::MatrixXd G0 = sym(gain_matrix(B, R));
+  const Eigen::MatrixXd G0 = symmetrized(gain_matrix(B, R));
 
   Eigen::MatrixXd Ak = A_in, Gk = G0, Hk = Q;
   RiccatiSolution sol;
@@ -411,8 +279,8 @@ RiccatiSolution solve_dare(const Eigen::MatrixXd& A_in, const Eigen::MatrixXd& B
     const Eigen::MatrixXd WinvA = lu.solve(Ak);   // W^{-1} A_k
     const Eigen::MatrixXd WinvG = lu.solve(Gk);   // W^{-1} G_k
     const Eigen::MatrixXd Anew = Ak * WinvA;
-    const Eigen::MatrixXd Gnew = sym(Gk + Ak * WinvG * Ak.transpose());
-    const Eigen::MatrixXd Hnew = sym(Hk + Ak.transpose() * Hk * WinvA);
+    const Eigen::MatrixXd Gnew = symmetrized(Gk + Ak * WinvG * Ak.transpose());
+    const Eigen::MatrixXd Hnew = symmetrized(Hk + Ak.transpose() * Hk * WinvA);
     if (!Hnew.allFinite() || !Gnew.allFinite() || !Anew.allFinite()) {
       no_solution(who, "the doubling iteration overflowed at step " + std::to_string(k + 1) +
                            ": the symplectic pencil has eigenvalues on or near the unit circle ((Q, A) has an "
@@ -460,23 +328,23 @@ RiccatiRecursion riccati_recursion(const Eigen::MatrixXd& A, const Eigen::Matrix
   if (Q_f.rows() != A.rows() || Q_f.cols() != A.cols())
     fail(who, "Q_f is " + dims(Q_f) + " but must be " + dims(A) + " like A");
   if (!Q_f.allFinite()) fail(who, "Q_f has a non-finite (NaN or infinite) entry");
-  check_psd(who, Q_in, "Q");
-  check_psd(who, Q_f, "Q_f");
-  check_pd(who, R_in);
+  checks::check_psd(who, Q_in, "Q");
+  checks::check_psd(who, Q_f, "Q_f");
+  checks::check_pd(who, R_in, "R");
   if (N < 1) fail(who, "horizon N = " + std::to_string(N) + " must be >= 1");
-  const Eigen::MatrixXd Q = sym(Q_in), R = sym(R_in);
+  const Eigen::MatrixXd Q = symmetrized(Q_in), R = symmetrized(R_in);
 
   RiccatiRecursion out;
   out.S.resize(static_cast<std::size_t>(N) + 1);
   out.K.resize(static_cast<std::size_t>(N));
-  out.S[static_cast<std::size_t>(N)] = sym(Q_f);  // paper (6): K_{N+1} = P_{N+1}
+  out.S[static_cast<std::size_t>(N)] = symmetrized(Q_f);  // paper (6): K_{N+1} = P_{N+1}
   for (int k = N - 1; k >= 0; --k) {
     const Eigen::MatrixXd& S1 = out.S[static_cast<std::size_t>(k) + 1];
     const Eigen::MatrixXd BtS = B.transpose() * S1;
     const Eigen::LDLT<Eigen::MatrixXd> M(R + BtS * B);  // Q_k + G^T K_{k+1} G, > 0 since R > 0
     Eigen::MatrixXd K = M.solve(BtS * A);               // paper (4): the gain
     // Paper (5), written as A^T S A - (B^T S A)^T K + Q (same matrix, one product fewer).
-    out.S[static_cast<std::size_t>(k)] = sym(A.transpose() * S1 * A - (BtS * A).transpose() * K + Q);
+    out.S[static_cast<std::size_t>(k)] = symmetrized(A.transpose() * S1 * A - (BtS * A).transpose() * K + Q);
     out.K[static_cast<std::size_t>(k)] = std::move(K);
   }
   return out;

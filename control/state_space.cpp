@@ -1,17 +1,4 @@
-// Eigen 3.4's TriangularMatrixVector.h (used by EigenSolver's Hessenberg
-// reduction) trips a false -Wmaybe-uninitialized under GCC 12 -O2 when Eigen is
-// included with -I rather than -isystem.  The warning is attributed to the
-// header's own lines, so it is silenced for Eigen's headers only: they are
-// included first, inside the push/pop.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#endif
-#include <Eigen/Core>
-#include <Eigen/Eigenvalues>
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic pop
-#endif
+#include "aero/eigen_dense.h"
 
 #include "control/state_space.h"
 

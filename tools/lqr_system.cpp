@@ -1,15 +1,4 @@
-// Eigen 3.4 with GCC 12 at -O2 reports a false -Wmaybe-uninitialized inside its
-// self-adjoint eigensolver; the pragma covers Eigen's headers only (as in
-// control/lqr.cpp), so our own code keeps the warning.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#endif
-#include <Eigen/Core>
-#include <Eigen/Eigenvalues>
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic pop
-#endif
+#include "aero/eigen_dense.h"
 
 #include "tools/lqr_system.h"
 

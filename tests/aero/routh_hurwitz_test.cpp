@@ -4,17 +4,7 @@
 // determinants of cubics and quartics, and -- as a second method -- the
 // eigenvalues of companion matrices of random polynomials built from roots
 // placed by construction.
-// Eigen 3.4 + GCC 12 -O2 report a false -Wmaybe-uninitialized inside Eigen's
-// Hessenberg code (EigenSolver below); the pragma covers Eigen's headers only.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#endif
-#include <Eigen/Core>
-#include <Eigen/Eigenvalues>
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic pop
-#endif
+#include "aero/eigen_dense.h"
 
 #include "aero/routh_hurwitz.h"
 

@@ -20,18 +20,7 @@
 //    solve_dare throws; the finite-horizon tracker on it and the steady-state
 //    tracker on the 8-state attitude model track theta +5 deg, phi +10 deg;
 //  - bad input gives std::invalid_argument / std::domain_error naming the argument.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#endif
-#include <Eigen/Cholesky>
-#include <Eigen/Core>
-#include <Eigen/Eigenvalues>
-#include <Eigen/LU>
-#include <Eigen/SVD>
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic pop
-#endif
+#include "aero/eigen_dense.h"
 
 #include "control/lq_tracker.h"
 

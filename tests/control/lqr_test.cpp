@@ -12,16 +12,7 @@
 //  - the F-4C longitudinal model (worlds/aircraft/f4c.yaml, trimmed at the file's
 //    reference condition, linearized): LQR with Q = I, R = I gives a Hurwitz
 //    closed loop, and its discrete counterpart a Schur-stable one.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#endif
-#include <Eigen/Core>
-#include <Eigen/Eigenvalues>
-#include <Eigen/LU>
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic pop
-#endif
+#include "aero/eigen_dense.h"
 
 #include "control/lqr.h"
 

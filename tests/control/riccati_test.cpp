@@ -19,18 +19,7 @@
 //  - ill-posed problems give std::invalid_argument / std::runtime_error naming
 //    the failing condition; a nearly uncontrollable unstable mode against its
 //    PBH singular value computed by hand.
-// Eigen 3.4 + GCC 12 -O2: false -Wmaybe-uninitialized inside Eigen's headers
-// (see aero/modes.cpp); the pragma covers Eigen's text only.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#endif
-#include <Eigen/Core>
-#include <Eigen/Eigenvalues>
-#include <Eigen/LU>
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic pop
-#endif
+#include "aero/eigen_dense.h"
 
 #include "control/riccati.h"
 

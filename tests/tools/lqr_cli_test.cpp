@@ -4,17 +4,7 @@
 // equation with a cross term evaluated on the printed S and K, the aircraft
 // form against control::lqr on the library's own linearization, and the
 // messages for bad files.
-// Eigen's eigensolver trips GCC 12's false -Wmaybe-uninitialized at -O2; the
-// pragma covers Eigen's headers only (as in control/lqr.cpp).
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#endif
-#include <Eigen/Core>
-#include <Eigen/Eigenvalues>
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic pop
-#endif
+#include "aero/eigen_dense.h"
 
 #include "cli_in_process.h"
 
