@@ -17,7 +17,7 @@
 
 #include "aero/linearize.h"
 #include "control/feedback.h"
-#include "control/root_locus.h"
+#include "control/gain_design.h"
 #include "control/state_space.h"
 #include "tools/text_split.h"
 #include "tools/commands.h"

@@ -27,6 +27,7 @@
 
 #include "aero/routh_hurwitz.h"
 #include "control/feedback.h"
+#include "control/gain_design.h"
 #include "tests/aero/thesis_f4c_example.h"
 #include "tests/control/f4c_fixture.h"
 
