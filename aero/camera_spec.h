@@ -77,6 +77,10 @@ struct CameraSpec {
 
 enum class VisionEstimator { Horizon, Landmarks, Combined };
 enum class VisionOnLoss { Hold, IntegrateRates, Truth };
+/// What the controllers see between frames: the latest estimate held (zero-order
+/// hold, delayed by the latency), or the rate-aided blend of plugin/camera_vision_blend.h
+/// (the gyro's Euler-rate integral, corrected toward each estimate at its capture time).
+enum class VisionBetweenFrames { Hold, IntegrateRates };
 
 /// `vision:`: the camera's images estimate the attitude, which the
 /// controllers see in place of the true theta, phi, psi.
@@ -85,11 +89,14 @@ struct VisionSpec {
   VisionEstimator estimator = VisionEstimator::Combined;
   VisionOnLoss on_loss = VisionOnLoss::Hold;
   double max_hold_s = 2.0;     ///< > 0
+  VisionBetweenFrames between_frames = VisionBetweenFrames::Hold;
+  double correction_time_s = 0.5;  ///< integrate_rates: the blend's time constant (>= 0; 0 = reset at each frame)
   bool feeds_all = true;       ///< every controller of the aircraft sees the estimates
   std::vector<int> feeds;      ///< else: the indices (into the aircraft's controllers) that do
 };
 
 const char* to_string(VisionEstimator e);  ///< "horizon", "landmarks", "combined"
 const char* to_string(VisionOnLoss l);     ///< "hold", "integrate_rates", "truth"
+const char* to_string(VisionBetweenFrames b);  ///< "hold", "integrate_rates"
 
 }  // namespace aero

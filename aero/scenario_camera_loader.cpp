@@ -25,6 +25,10 @@ const char* to_string(VisionEstimator e) {
   return "?";
 }
 
+const char* to_string(VisionBetweenFrames b) {
+  return b == VisionBetweenFrames::Hold ? "hold" : "integrate_rates";
+}
+
 const char* to_string(VisionOnLoss l) {
   switch (l) {
     case VisionOnLoss::Hold: return "hold";
@@ -280,8 +284,9 @@ CameraSpec read_camera(const Section& aircraft_entry) {
 VisionSpec read_vision(const Section& aircraft_entry, const std::vector<ControllerSpec>& controllers,
                        const CameraSpec& camera, const SceneSpec& scene) {
   VisionSpec v;
-  const auto s = aircraft_entry.sub("vision", {"estimator", "on_loss", "max_hold_s", "feeds"},
-                                    "the vision-fed attitude (estimator, on_loss, max_hold_s, feeds)", false);
+  const auto s = aircraft_entry.sub("vision", {"estimator", "on_loss", "max_hold_s", "between_frames", "correction_time_s", "feeds"},
+                                    "the vision-fed attitude (estimator, on_loss, max_hold_s, between_frames, "
+                                    "correction_time_s, feeds)", false);
   if (!s) return v;
   const Reader& r = s->reader();
   if (!camera.present) {
@@ -300,6 +305,10 @@ VisionSpec read_vision(const Section& aircraft_entry, const std::vector<Controll
   const std::string l = s->choice("on_loss", {"hold", "integrate_rates", "truth"}, "hold", "policy without an estimate");
   v.on_loss = l == "hold" ? VisionOnLoss::Hold : (l == "truth" ? VisionOnLoss::Truth : VisionOnLoss::IntegrateRates);
   v.max_hold_s = positive(*s, {{"max_hold_s", 1.0}}, v.max_hold_s, "the longest hold of the last estimate, s");
+  const std::string b = s->choice("between_frames", {"hold", "integrate_rates"}, "hold", "what is seen between frames");
+  v.between_frames = b == "hold" ? VisionBetweenFrames::Hold : VisionBetweenFrames::IntegrateRates;
+  v.correction_time_s = non_negative(*s, {{"correction_time_s", 1.0}}, v.correction_time_s,
+                                     "the blend's time constant in s (0: reset to each estimate)");
 
   const Section::Entry* f = s->find("feeds");
   if (!f) return v;
