@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "plugin/camera_setup.h"
+#include "plugin/camera_vision_blend.h"
 
 namespace plugin {
 
@@ -42,11 +43,26 @@ VisionLink make_vision_link(const aero::Scenario& sc, std::size_t i, std::shared
       camera_intrinsics(a.camera), camera_mount(a.camera), scene_markers(sc.scene), -sc.scene.ground_altitude_m,
       vision_settings(a.camera, a.vision), std::move(frames));
   link.records = std::make_shared<std::vector<VisionRecord>>();
-  link.source = [sensor = link.sensor, records = link.records](double t, const aero::RigidBodyState& s,
-                                                               const control::SignalFrame& truth) {
-    const control::SignalFrame seen = sensor->measure(t, s, truth);
+  std::shared_ptr<RateBlendedAttitude> blend;
+  if (a.vision.between_frames == aero::VisionBetweenFrames::IntegrateRates) {
+    blend = std::make_shared<RateBlendedAttitude>(a.camera.rate_hz, a.camera.latency_s, a.vision.correction_time_s,
+                                                  a.vision.estimator != aero::VisionEstimator::Horizon);
+  }
+  link.source = [sensor = link.sensor, records = link.records, blend](double t, const aero::RigidBodyState& s,
+                                                                      const control::SignalFrame& truth) {
+    constexpr int kTheta = static_cast<int>(control::Signal::Theta), kPhi = static_cast<int>(control::Signal::Phi),
+                  kPsi = static_cast<int>(control::Signal::Psi);
+    control::SignalFrame seen = sensor->measure(t, s, truth);
     const vision::AttitudeEstimate& e = sensor->latest();
-    const VisionRecord r{t, e.t_capture_s, e.phi_rad, e.theta_rad, e.psi_rad, e.attitude_valid, e.heading_valid};
+    if (blend) {
+      const Eigen::Vector3d x =
+          blend->update(t, s.w_B_rad_s, e, Eigen::Vector3d(truth.x(kPhi), truth.x(kTheta), truth.x(kPsi)));
+      seen.x(kPhi) = x.x();
+      seen.x(kTheta) = x.y();
+      seen.x(kPsi) = x.z();
+    }
+    const VisionRecord r{t,          e.t_capture_s,      e.phi_rad,          e.theta_rad,       e.psi_rad,
+                         e.attitude_valid, e.heading_valid, seen.x(kPhi), seen.x(kTheta), seen.x(kPsi)};
     if (!records->empty() && records->back().t_s == t) {
       records->back() = r;
     } else {

@@ -6,7 +6,10 @@
 // aircraft's command passes the true signals through
 // (control/controller.h make_command_source). Each call is recorded for the
 // log columns phi_est_rad, theta_est_rad, psi_est_rad, vision_valid,
-// vision_heading_valid, vision_t_capture_s.
+// vision_heading_valid, vision_t_capture_s. With `between_frames:
+// integrate_rates` the angles the controllers see are the sensor's estimates
+// blended with the gyro's rates (plugin/camera_vision_blend.h) instead of the
+// sensor's held values.
 #include <memory>
 #include <string>
 #include <vector>
@@ -32,6 +35,9 @@ struct VisionRecord {
   double t_capture_s = 0.0;  ///< when the estimate's frame was captured
   double phi_rad = 0.0, theta_rad = 0.0, psi_rad = 0.0;
   bool attitude_valid = false, heading_valid = false;
+  /// What the controllers were given at t_s: [phi, theta, psi] (rad), the held
+  /// estimate (between_frames: hold) or the rate-aided blend.
+  double phi_seen_rad = 0.0, theta_seen_rad = 0.0, psi_seen_rad = 0.0;
 };
 
 /// The sensor's settings: rate and latency from `camera:`, the rest from `vision:`.
@@ -46,7 +52,11 @@ struct VisionLink {
 /// Builds the sensor of aircraft `aircraft_index` (which must have camera and
 /// vision; std::invalid_argument otherwise, or what the sensor throws).
 /// Frame k is rendered with the noise of frame k, the aircraft at the state
-/// the sensor passes, the other bodies at `world` (may be empty).
+/// the sensor passes, the other bodies at `world` (may be empty). With
+/// between_frames integrate_rates the source passes the sensor's output through
+/// a RateBlendedAttitude(rate, latency, correction_time_s, estimator != horizon)
+/// fed with the true body rates; on_loss then only matters for the sensor's
+/// lost flags (a channel without estimates runs on the rates).
 VisionLink make_vision_link(const aero::Scenario& sc, std::size_t aircraft_index,
                             std::shared_ptr<const WorldSnapshot> world);
 
