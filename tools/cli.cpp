@@ -24,6 +24,7 @@ CliParse parse_cli(int argc, const char* const* argv, std::ostream& out, std::os
   commands["demo"] = add_demo_command(app);
   commands["upset-study"] = add_upset_study_command(app);
   commands["render"] = add_render_command(app);
+  commands["vision-sweep"] = add_vision_sweep_command(app);
   CliParse p;
   try {
     app.parse(argc, argv);

@@ -21,5 +21,6 @@ Command add_crosscheck_command(CLI::App& app);
 Command add_demo_command(CLI::App& app);
 Command add_upset_study_command(CLI::App& app);
 Command add_render_command(CLI::App& app);
+Command add_vision_sweep_command(CLI::App& app);
 
 }  // namespace tools
