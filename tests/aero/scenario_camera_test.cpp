@@ -34,7 +34,8 @@ TEST(ScenarioCamera, FieldsLoadWithUnitsAndDefaults) {
                                "      blur_sigma_px: 0.7\n"
                                "      exposure: 1.2\n"
                                "      seed: 9\n"
-                               "    vision: {estimator: horizon, on_loss: integrate_rates, max_hold_s: 1.5, feeds: [roll_damper]}\n"
+                               "    vision: {estimator: horizon, on_loss: integrate_rates, max_hold_s: 1.5, between_frames: integrate_rates,\n"
+                               "             correction_time_s: 0.8, feeds: [roll_damper]}\n"
                                "scene:\n"
                                "  sky_top_rgb: [10, 20, 30]\n"
                                "  texture_seed: 5\n"
@@ -66,6 +67,8 @@ TEST(ScenarioCamera, FieldsLoadWithUnitsAndDefaults) {
   EXPECT_EQ(v.estimator, VisionEstimator::Horizon);
   EXPECT_EQ(v.on_loss, VisionOnLoss::IntegrateRates);
   EXPECT_DOUBLE_EQ(v.max_hold_s, 1.5);
+  EXPECT_EQ(v.between_frames, VisionBetweenFrames::IntegrateRates);
+  EXPECT_DOUBLE_EQ(v.correction_time_s, 0.8);
   EXPECT_FALSE(v.feeds_all);
   EXPECT_EQ(v.feeds, std::vector<int>{1});
   const SceneSpec& sc = s.scene;
@@ -99,6 +102,9 @@ TEST(ScenarioCamera, AbsentSectionsMeanNoCameraAndDefaults) {
   EXPECT_EQ(e.aircraft[0].camera.width_px, 640);  // default resolution
   EXPECT_DOUBLE_EQ(e.aircraft[0].camera.rate_hz, 30.0);
   EXPECT_DOUBLE_EQ(e.aircraft[0].camera.latency_s, 0.05);
+  const Scenario h = load_text(kHead + "    camera: {}\n    vision: {}\n" + kTail);
+  EXPECT_EQ(h.aircraft[0].vision.between_frames, VisionBetweenFrames::Hold);  // documented default
+  EXPECT_DOUBLE_EQ(h.aircraft[0].vision.correction_time_s, 0.5);
 }
 
 TEST(ScenarioCamera, BadFieldsNameFileLineFieldAndReason) {
@@ -125,6 +131,10 @@ TEST(ScenarioCamera, BadFieldsNameFileLineFieldAndReason) {
        "needs a 'camera:'"},
       {"unknown estimator", kHead + "    camera: {}\n    vision: {estimator: horizn}   #<-\n" + kTail,
        "aircraft[0].vision.estimator", "unknown", "horizon"},
+      {"unknown between_frames", kHead + "    camera: {}\n    vision: {between_frames: integrate}   #<-\n" + kTail,
+       "aircraft[0].vision.between_frames", "unknown", "integrate_rates"},
+      {"negative correction time", kHead + "    camera: {}\n    vision: {correction_time_s: -1}   #<-\n" + kTail,
+       "aircraft[0].vision.correction_time_s", "must be >= 0"},
       {"landmarks without markers", kHead + "    camera: {}\n    vision: {estimator: landmarks}   #<-\n" + kTail,
        "aircraft[0].vision.estimator", "needs markers"},
       {"feeds a missing controller", kHead + "    camera: {}\n    vision:\n      feeds: [3]   #<-\n" + kTail,
