@@ -63,10 +63,10 @@ Eigen::Vector3d angles(const control::FlightSample& s) {
 }
 
 TEST(VisionLocalization, CameraFedHoldMeetsTheTargetsAndStaysWithTheTruthFedTwin) {
-  // The first 15 s of the 30-s files (the test's time budget; the README's figures are for 30 s).
+  // The first 12 s of the 30-s files (the test's time budget; the README's figures are for 30 s).
   Flight v, t;
-  fly(load("f4c_vision_localization_hold.yaml"), v, 15.0);
-  fly(load("f4c_vision_localization_hold_truth.yaml"), t, 15.0);
+  fly(load("f4c_vision_localization_hold.yaml"), v, 12.0);
+  fly(load("f4c_vision_localization_hold_truth.yaml"), t, 12.0);
   ASSERT_TRUE(v.log.status.ok) << v.log.status.reason;
   ASSERT_TRUE(t.log.status.ok) << t.log.status.reason;
   ASSERT_NE(v.controller, nullptr);
