@@ -75,3 +75,48 @@ void BM_CameraRenderAndEstimate640x480(benchmark::State& state) {
 BENCHMARK(BM_CameraRenderAndEstimate640x480)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
+
+#include "aero/scenario_loader.h"
+#include "plugin/camera_recorder.h"
+#include "plugin/camera_setup.h"
+#include "plugin/camera_vision.h"
+#include "plugin/scenario_runner.h"
+
+namespace {
+
+// The vision scenarios' camera (worlds/f4c_vision_attitude_hold.yaml; the
+// bank-and-return scenario has the same camera and scene): 640 x 480, 60 deg,
+// 25 deg depression, noise sigma 2, the textured ground 600 m below, the
+// runway and 50 markers; the aircraft at its initial state (trimmed, 10 deg
+// bank, 2 deg nose-up). Arg 0: render only; arg 1: render + the scenario's
+// estimator (combined: landmarks + horizon). One thread.
+void BM_CameraVisionScenario640x480(benchmark::State& state) {
+  cv::setNumThreads(1);
+  const aero::Scenario sc =
+      aero::load_scenario(std::string(AEROBULLET_SOURCE_DIR) + "/worlds/f4c_vision_attitude_hold.yaml");
+  const plugin::CameraRecorder camera(sc, 0);
+  const plugin::PreparedRun run = plugin::prepare_run(sc);
+  const aero::RigidBodyState own = run.bodies.at(0).initial;
+  const aero::ScenarioAircraft& a = sc.aircraft[0];
+  const vision::VisionAttitudeSensor sensor(
+      plugin::camera_intrinsics(a.camera), plugin::camera_mount(a.camera), plugin::scene_markers(sc.scene),
+      -sc.scene.ground_altitude_m, plugin::vision_settings(a.camera, a.vision),
+      [](double, const aero::RigidBodyState&) { return cv::Mat(); });
+  const bool estimate = state.range(0) != 0;
+  std::uint64_t frame = 0;
+  std::string status;
+  for (auto _ : state) {
+    const cv::Mat img = camera.render_alone(own, frame++);
+    if (estimate) {
+      const vision::AttitudeEstimate e = sensor.estimate(img);
+      benchmark::DoNotOptimize(e.phi_rad);
+      if (status.empty()) status = e.status;
+    } else {
+      benchmark::DoNotOptimize(img.data);
+    }
+  }
+  state.SetLabel(status.substr(0, 60));
+}
+BENCHMARK(BM_CameraVisionScenario640x480)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
