@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdint>
+#include <cstring>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <random>
@@ -23,24 +25,47 @@ struct Line {
   double distance(const cv::Point2f& p) const { return n.x() * p.x + n.y() * p.y + c; }
 };
 
-// Boundary points: crossings of level t between horizontal and vertical neighbours,
-// found with whole-image (SIMD) operations: above = s > t, XOR of neighbours, non-zeros.
+// Boundary points: crossings of level t between horizontal and vertical neighbours
+// (above = s > t differs), row by row in the order of cv::findNonZero (horizontal
+// pairs of all rows first, then vertical pairs), skipping 8 equal bytes at a time.
 void crossings(const cv::Mat& s, const cv::Mat& above, double t, std::vector<cv::Point2f>& pts) {
   const int w = s.cols, h = s.rows;
-  cv::Mat diff;
-  std::vector<cv::Point> nz;
-  cv::bitwise_xor(above.colRange(0, w - 1), above.colRange(1, w), diff);
-  cv::findNonZero(diff, nz);
-  for (const auto& p : nz) {
-    const double a = s.at<uchar>(p.y, p.x), b = s.at<uchar>(p.y, p.x + 1);
-    pts.emplace_back(static_cast<float>(p.x + (t - a) / (b - a)), static_cast<float>(p.y));
+  const auto word = [](const uchar* p) {
+    std::uint64_t x;
+    std::memcpy(&x, p, 8);
+    return x;
+  };
+  for (int v = 0; v < h; ++v) {
+    const uchar* a = above.ptr<uchar>(v);
+    const uchar* sr = s.ptr<uchar>(v);
+    int u = 0;
+    for (; u < w - 1; ++u) {
+      if (u + 9 <= w && word(a + u) == word(a + u + 1)) {
+        u += 7;  // pairs (u .. u+7, +1) all equal
+        continue;
+      }
+      if (a[u] != a[u + 1]) {
+        const double x0 = sr[u], x1 = sr[u + 1];
+        pts.emplace_back(static_cast<float>(u + (t - x0) / (x1 - x0)), static_cast<float>(v));
+      }
+    }
   }
-  nz.clear();
-  cv::bitwise_xor(above.rowRange(0, h - 1), above.rowRange(1, h), diff);
-  cv::findNonZero(diff, nz);
-  for (const auto& p : nz) {
-    const double a = s.at<uchar>(p.y, p.x), b = s.at<uchar>(p.y + 1, p.x);
-    pts.emplace_back(static_cast<float>(p.x), static_cast<float>(p.y + (t - a) / (b - a)));
+  for (int v = 0; v < h - 1; ++v) {
+    const uchar* a = above.ptr<uchar>(v);
+    const uchar* b = above.ptr<uchar>(v + 1);
+    const uchar* s0 = s.ptr<uchar>(v);
+    const uchar* s1 = s.ptr<uchar>(v + 1);
+    int u = 0;
+    for (; u < w; ++u) {
+      if (u + 8 <= w && word(a + u) == word(b + u)) {
+        u += 7;
+        continue;
+      }
+      if (a[u] != b[u]) {
+        const double x0 = s0[u], x1 = s1[u];
+        pts.emplace_back(static_cast<float>(u), static_cast<float>(v + (t - x0) / (x1 - x0)));
+      }
+    }
   }
 }
 
@@ -177,6 +202,14 @@ HorizonFit fit_horizon(const cv::Mat& bgr, const Intrinsics& k, const HorizonSet
   std::mt19937 rng(settings.seed);
   std::uniform_int_distribution<size_t> pick(0, pts.size() - 1);
   const double min_sep2 = 0.01 * (s.cols * s.cols + s.rows * s.rows);  // pairs >= 10% of the diagonal apart
+  std::vector<float> xs(pts.size()), ys(pts.size());  // structure of arrays: the count below vectorizes
+  for (size_t i = 0; i < pts.size(); ++i) xs[i] = pts[i].x, ys[i] = pts[i].y;
+  const auto count_inliers = [&](const Line& l) {
+    const double nx = l.n.x(), ny = l.n.y(), c = l.c, tol = settings.ransac_tol_px;
+    int count = 0;
+    for (size_t i = 0; i < xs.size(); ++i) count += std::abs(nx * xs[i] + ny * ys[i] + c) < tol;
+    return count;
+  };
   Line best;
   int best_count = -1;
   for (int it = 0; it < settings.ransac_iterations; ++it) {
@@ -186,8 +219,7 @@ HorizonFit fit_horizon(const cv::Mat& bgr, const Intrinsics& k, const HorizonSet
     Line l;
     l.n = Eigen::Vector2d(-d.y(), d.x()).normalized();
     l.c = -(l.n.x() * a.x + l.n.y() * a.y);
-    int count = 0;
-    for (const auto& p : pts) count += std::abs(l.distance(p)) < settings.ransac_tol_px;
+    const int count = count_inliers(l);
     if (count > best_count) {
       best_count = count;
       best = l;
