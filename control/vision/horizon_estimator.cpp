@@ -77,11 +77,13 @@ struct Otsu {
 Otsu otsu(const cv::Mat& s) {
   std::array<double, 256> hist{};
   // on every second row and column: the classes' weights and means, not the pixels, matter
-  double n = 0.0;
+  std::array<int, 256> counts{};
   for (int v = 0; v < s.rows; v += 2) {
     const uchar* row = s.ptr<uchar>(v);
-    for (int u = 0; u < s.cols; u += 2) hist[row[u]] += 1.0;
+    for (int u = 0; u < s.cols; u += 2) ++counts[row[u]];
   }
+  for (int i = 0; i < 256; ++i) hist[static_cast<size_t>(i)] = counts[static_cast<size_t>(i)];
+  double n = 0.0;
   for (double c : hist) n += c;
   double total = 0.0;
   for (int i = 0; i < 256; ++i) total += i * hist[i];
@@ -164,7 +166,12 @@ HorizonFit fit_horizon(const cv::Mat& bgr, const Intrinsics& k, const HorizonSet
   // 1. sky channel
   cv::Mat s;
   if (settings.w_blue == 1.0 && settings.w_green == 0.0 && settings.w_red == 0.0) {
-    cv::extractChannel(bgr, s, 0);
+    s.create(bgr.size(), CV_8U);  // the blue channel (a plain loop: cv::extractChannel is slower here)
+    for (int v = 0; v < bgr.rows; ++v) {
+      const uchar* in = bgr.ptr<uchar>(v);
+      uchar* out = s.ptr<uchar>(v);
+      for (int u = 0; u < bgr.cols; ++u) out[u] = in[3 * u];
+    }
   } else {
     cv::transform(bgr, s, cv::Matx13f(static_cast<float>(settings.w_blue), static_cast<float>(settings.w_green),
                                       static_cast<float>(settings.w_red)));
@@ -204,10 +211,14 @@ HorizonFit fit_horizon(const cv::Mat& bgr, const Intrinsics& k, const HorizonSet
   const double min_sep2 = 0.01 * (s.cols * s.cols + s.rows * s.rows);  // pairs >= 10% of the diagonal apart
   std::vector<float> xs(pts.size()), ys(pts.size());  // structure of arrays: the count below vectorizes
   for (size_t i = 0; i < pts.size(); ++i) xs[i] = pts[i].x, ys[i] = pts[i].y;
+  // float arithmetic (the distances' rounding, ~1e-4 px, moves no point across ransac_tol_px in practice)
   const auto count_inliers = [&](const Line& l) {
-    const double nx = l.n.x(), ny = l.n.y(), c = l.c, tol = settings.ransac_tol_px;
+    const float nx = static_cast<float>(l.n.x()), ny = static_cast<float>(l.n.y()), c = static_cast<float>(l.c);
+    const float tol = static_cast<float>(settings.ransac_tol_px);
+    const float* __restrict px = xs.data();
+    const float* __restrict py = ys.data();
     int count = 0;
-    for (size_t i = 0; i < xs.size(); ++i) count += std::abs(nx * xs[i] + ny * ys[i] + c) < tol;
+    for (size_t i = 0; i < xs.size(); ++i) count += std::fabs(nx * px[i] + ny * py[i] + c) < tol ? 1 : 0;
     return count;
   };
   Line best;
