@@ -1,5 +1,7 @@
 #include "plugin/camera_renderer.h"
 
+#include "plugin/ground_texture.h"
+
 #include <opencv2/aruco.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -56,44 +58,6 @@ std::vector<cv::Point> fixed_points(const std::vector<Eigen::Vector2d>& uv, doub
                      static_cast<int>(std::lround((q.y() - dy) * (1 << kShift))));
   }
   return pts;
-}
-
-/// A periodic value-noise tile (octaves of smoothstep-interpolated random
-/// lattices with 4, 8, 16, 32 cells per side, amplitude halving), scaled to
-/// mean 128 and spread +-127.
-cv::Mat make_tile(std::uint64_t seed, int n) {
-  cv::RNG rng(mix_seed(seed, 0x7e47u));
-  cv::Mat acc(n, n, CV_32F, cv::Scalar(0));
-  double amp = 1.0;
-  for (int cells = 4; cells <= 32; cells *= 2, amp *= 0.5) {
-    std::vector<float> lat(static_cast<std::size_t>(cells * cells));
-    for (float& x : lat) x = static_cast<float>(rng.uniform(-1.0, 1.0));
-    const double step = static_cast<double>(cells) / n;
-    for (int y = 0; y < n; ++y) {
-      const double gy = y * step;
-      const int y0 = static_cast<int>(gy) % cells, y1 = (y0 + 1) % cells;
-      double ty = gy - std::floor(gy);
-      ty = ty * ty * (3 - 2 * ty);
-      float* row = acc.ptr<float>(y);
-      for (int x = 0; x < n; ++x) {
-        const double gx = x * step;
-        const int x0 = static_cast<int>(gx) % cells, x1 = (x0 + 1) % cells;
-        double tx = gx - std::floor(gx);
-        tx = tx * tx * (3 - 2 * tx);
-        const double a = lat[static_cast<std::size_t>(y0 * cells + x0)] * (1 - tx) + lat[static_cast<std::size_t>(y0 * cells + x1)] * tx;
-        const double b = lat[static_cast<std::size_t>(y1 * cells + x0)] * (1 - tx) + lat[static_cast<std::size_t>(y1 * cells + x1)] * tx;
-        row[x] += static_cast<float>(amp * (a * (1 - ty) + b * ty));
-      }
-    }
-  }
-  cv::Scalar mean, sd;
-  cv::meanStdDev(acc, mean, sd);
-  double lo, hi;
-  cv::minMaxLoc(acc, &lo, &hi);
-  const double spread = std::max(hi - mean[0], mean[0] - lo);
-  cv::Mat tile;
-  acc.convertTo(tile, CV_8U, 127.0 / std::max(spread, 1e-9), 128.0 - 127.0 * mean[0] / std::max(spread, 1e-9));
-  return tile;
 }
 
 /// Runway image: rows along the runway (row 0 at the end the heading points to), columns across.
@@ -154,7 +118,24 @@ CameraRenderer::CameraRenderer(vision::Intrinsics k, CameraScene scene, ImageEff
   check(effects_.noise_sigma >= 0 && std::isfinite(effects_.noise_sigma), "noise_sigma must be finite and >= 0");
   check(effects_.blur_sigma_px >= 0 && std::isfinite(effects_.blur_sigma_px), "blur_sigma_px must be finite and >= 0");
   check(effects_.exposure > 0 && std::isfinite(effects_.exposure), "exposure must be finite and > 0");
-  tile_ = make_tile(scene_.texture_seed, tile_px);
+  if (scene_.texture_contrast > 0.0) tile_low_ = reduce_tile(make_texture_tile(scene_.texture_seed, tile_px), kGroundTextureDown);
+  // The colour tables of render(): the sky at distance d = -k / kSkyLutPerPx px above the horizon (k = 0 ..
+  // kSkyLutPerPx f, then the top colour), the ground at modulation m = 0..255.
+  const double f = k_.fx_px;
+  sky_steps_per_px_ = std::min(kSkyLutPerPx, 65536.0 / f);  // at most 65537 entries
+  sky_lut_.resize(static_cast<std::size_t>(std::ceil(f * sky_steps_per_px_)) + 1);
+  for (std::size_t i = 0; i < sky_lut_.size(); ++i) {
+    const float t = std::min(1.0f, static_cast<float>(i / (sky_steps_per_px_ * f)));
+    for (int c = 0; c < 3; ++c)
+      sky_lut_[i][c] = cv::saturate_cast<std::uint8_t>(scene_.sky_horizon_bgr[c] +
+                                                       t * (scene_.sky_top_bgr[c] - scene_.sky_horizon_bgr[c]));
+  }
+  const float contrast = static_cast<float>(scene_.texture_contrast) / 128.0f;
+  for (int m = 0; m < 256; ++m)
+    for (int c = 0; c < 3; ++c)
+      ground_lut_[static_cast<std::size_t>(m)][c] =
+          cv::saturate_cast<std::uint8_t>(scene_.ground_bgr[c] * (1.0f + contrast * (m - 128.0f)));
+  noise_ = NoisePool(effects_.noise_sigma, effects_.seed, static_cast<std::size_t>(k_.width_px) * k_.height_px * 3);
   const Eigen::Vector3d down(0.0, 0.0, scene_.ground_down_m);
   for (const RunwayPaint& r : scene_.runways) {
     check(r.length_m > 0 && r.width_m > 0 && r.width_m <= r.length_m && std::isfinite(r.length_m),
@@ -265,13 +246,11 @@ cv::Mat CameraRenderer::render(const vision::CameraPose& pose, const std::vector
   cv::Mat img(H, W, CV_8UC3);
   const double h = scene_.ground_down_m - pose.c_N_m.z();  // height above the ground
   const Eigen::Vector3d l = vision::horizon_line(k_, pose);
-  const Eigen::Vector3d n_C = pose.R_NC.transpose() * Eigen::Vector3d::UnitZ();
-  const Eigen::Vector3d lr = k_.K().transpose().inverse() * n_C;  // n . m = lr . [u v 1]
   const bool ground_seen = h > 0.0;
 
-  // The ground texture, warped by T H^-1 (T: ground -> tile pixels, origin a whole tile next to the camera).
-  cv::Mat tex;
-  int band0 = H;  // first row that may hold ground (the maximum of l . [u v 1] over the image is at a corner)
+  // The ground's texture modulation m (plugin/ground_texture.h), from the first row that may hold ground
+  // (the maximum of l . [u v 1] over a row is at one of its ends).
+  int band0 = H;
   if (ground_seen) {
     bool any = false;
     for (double v : {-0.5, H - 0.5}) {
@@ -285,67 +264,76 @@ cv::Mat CameraRenderer::render(const vision::CameraPose& pose, const std::vector
       band0 = 0;
     }
   }
-  if (ground_seen && band0 < H) {
-    const double s = tile_px / scene_.texture_scale_m;
-    const double n0 = std::floor(pose.c_N_m.x() / scene_.texture_scale_m) * scene_.texture_scale_m;
-    const double e0 = std::floor(pose.c_N_m.y() / scene_.texture_scale_m) * scene_.texture_scale_m;
-    Eigen::Matrix3d T;
-    T << 0.0, s, -e0 * s, -s, 0.0, n0 * s, 0.0, 0.0, 1.0;
-    Eigen::Matrix3d band = Eigen::Matrix3d::Identity();
-    band(1, 2) = band0;
-    const Eigen::Matrix3d M = T * vision::ground_homography(k_, pose, scene_.ground_down_m).inverse() * band;
-    cv::Mat Mcv(3, 3, CV_64F);
-    for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 3; ++c) Mcv.at<double>(r, c) = M(r, c);
-    cv::warpPerspective(tile_, tex, Mcv, cv::Size(W, H - band0), cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
-                        cv::BORDER_WRAP);
+  cv::Mat mod;  // rows band0.., 128: the mean colour
+  band0 -= band0 % kGroundTextureDown;
+  if (ground_seen && band0 < H && !tile_low_.empty()) {
+    mod = ground_modulation({k_, pose, scene_.ground_down_m, scene_.texture_scale_m, tile_px}, tile_low_, band0);
   }
 
-  // Sky gradient, ground colour x texture (faded with the footprint), anti-aliased horizon.
+  // Sky gradient, ground colour x (1 + contrast (m - 128) / 128), anti-aliased horizon. Along a row
+  // d = l . [u v 1] is linear in u: pixels with d <= -0.5 are sky only, d >= 0.5 ground only; the few
+  // between (and two more each side) are blended by their ground coverage alpha = clamp(d + 0.5, 0, 1).
   const float f = static_cast<float>(k_.fx_px);
-  const float mu_scale = static_cast<float>((tile_px / scene_.texture_scale_m) / (k_.fx_px * std::max(h, 1e-9)));
-  const float range_lim = static_cast<float>(0.25 * 32000.0 * scene_.texture_scale_m / tile_px);
   const float contrast = static_cast<float>(scene_.texture_contrast) / 128.0f;
-  const float inv_fx = static_cast<float>(1.0 / k_.fx_px), inv_fy = static_cast<float>(1.0 / k_.fy_px);
-  const float cx = static_cast<float>(k_.cx_px), cy = static_cast<float>(k_.cy_px);
-  const float hf = static_cast<float>(h);
   float sky_top[3], sky_hor[3], gnd[3];
   for (int c = 0; c < 3; ++c) {
     sky_top[c] = scene_.sky_top_bgr[c];
     sky_hor[c] = scene_.sky_horizon_bgr[c];
     gnd[c] = scene_.ground_bgr[c];
   }
+  const auto sky_at = [&](float d, float* sky) {  // from sky_horizon_bgr at d = 0 to sky_top_bgr at d = -f
+    const float t = std::clamp(-d / f, 0.0f, 1.0f);
+    for (int c = 0; c < 3; ++c) sky[c] = sky_hor[c] + t * (sky_top[c] - sky_hor[c]);
+  };
   for (int v = 0; v < H; ++v) {
-    cv::Vec3b* row = img.ptr<cv::Vec3b>(v);
-    const std::uint8_t* trow = (ground_seen && v >= band0 && !tex.empty()) ? tex.ptr<std::uint8_t>(v - band0) : nullptr;
-    const float my = (v - cy) * inv_fy;
-    for (int u = 0; u < W; ++u) {
-      const float d = static_cast<float>(l.x() * u + l.y() * v + l.z());  // signed px distance, > 0 below
-      float sky[3], g[3];
-      const float t = std::clamp(-d / f, 0.0f, 1.0f);
-      for (int c = 0; c < 3; ++c) sky[c] = sky_hor[c] + t * (sky_top[c] - sky_hor[c]);
-      float alpha = ground_seen ? std::clamp(d + 0.5f, 0.0f, 1.0f) : 0.0f;  // ground coverage of the pixel
-      if (alpha > 0.0f) {
-        float factor = 1.0f;
-        if (trow) {
-          const float nm = static_cast<float>(lr.x() * u + lr.y() * v + lr.z());
-          float w = 0.0f;
-          if (nm > 0.0f) {
-            const float mx = (u - cx) * inv_fx;
-            const float r = hf * std::sqrt(mx * mx + my * my + 1.0f) / nm;  // slant range
-            const float mu = mu_scale * r * r;                                // tile px per image px
-            w = std::clamp((8.0f - mu) / 6.0f, 0.0f, 1.0f) * std::clamp((2.0f * range_lim - r) / range_lim, 0.0f, 1.0f);
-          }
-          factor = 1.0f + contrast * w * (static_cast<float>(trow[u]) - 128.0f);
-        }
-        for (int c = 0; c < 3; ++c) g[c] = gnd[c] * factor;
-      } else {
-        g[0] = g[1] = g[2] = 0.0f;
-      }
-      for (int c = 0; c < 3; ++c) {
-        row[u][c] = cv::saturate_cast<std::uint8_t>(alpha * g[c] + (1.0f - alpha) * sky[c]);
-      }
+    std::uint8_t* row = img.ptr<std::uint8_t>(v);
+    const std::uint8_t* mrow = (!mod.empty() && v >= band0) ? mod.ptr<std::uint8_t>(v - band0) : nullptr;
+    const double cv_row = l.y() * v + l.z();
+    const auto d_at = [&](int u) { return static_cast<float>(l.x() * u + cv_row); };
+    // [m0, m1): the blended pixels; the pixels before and after are all sky or all ground (d monotone in u).
+    int m0 = 0, m1 = W;
+    if (!ground_seen) {
+      m0 = m1 = W;  // all sky
+    } else if (std::abs(l.x()) > 1e-9) {
+      const double ua = (-0.5 - cv_row) / l.x(), ub = (0.5 - cv_row) / l.x();
+      m0 = static_cast<int>(std::clamp(std::floor(std::min(ua, ub)) - 2.0, 0.0, static_cast<double>(W)));
+      m1 = static_cast<int>(std::clamp(std::ceil(std::max(ua, ub)) + 3.0, 0.0, static_cast<double>(W)));
+    } else if (std::abs(cv_row) >= 1.0) {
+      m0 = m1 = W;  // the whole row on one side
+      if (cv_row > 0.0) m0 = m1 = 0;
     }
+    const auto pure = [&](int u0, int u1) {  // no pixel of [u0, u1) near the horizon
+      if (u1 <= u0) return;
+      const bool ground = ground_seen && d_at(u0) > 0.0f;
+      if (ground) {
+        for (int u = u0; u < u1; ++u) {
+          const cv::Vec3b& g = ground_lut_[mrow ? mrow[u] : 128];
+          row[3 * u] = g[0], row[3 * u + 1] = g[1], row[3 * u + 2] = g[2];
+        }
+      } else {
+        const int last = static_cast<int>(sky_lut_.size()) - 1;
+        for (int u = u0; u < u1; ++u) {
+          const double k = -(l.x() * u + cv_row) * sky_steps_per_px_ + 0.5;
+          const cv::Vec3b& c = sky_lut_[static_cast<std::size_t>(k <= 0.0 ? 0 : (k >= last ? last : static_cast<int>(k)))];
+          row[3 * u] = c[0], row[3 * u + 1] = c[1], row[3 * u + 2] = c[2];
+        }
+      }
+    };
+    if (m0 == m1) {
+      pure(0, W);
+      continue;
+    }
+    pure(0, m0);
+    for (int u = m0; u < m1; ++u) {
+      const float d = d_at(u);  // signed px distance, > 0 below
+      float sky[3];
+      sky_at(d, sky);
+      const float alpha = std::clamp(d + 0.5f, 0.0f, 1.0f);  // ground coverage of the pixel
+      const float factor = 1.0f + contrast * ((mrow ? mrow[u] : 128) - 128.0f);
+      for (int c = 0; c < 3; ++c)
+        row[3 * u + c] = cv::saturate_cast<std::uint8_t>(alpha * gnd[c] * factor + (1.0f - alpha) * sky[c]);
+    }
+    pure(m1, W);
   }
 
   if (ground_seen) {
@@ -359,14 +347,7 @@ cv::Mat CameraRenderer::render(const vision::CameraPose& pose, const std::vector
 
   if (effects_.blur_sigma_px > 0.0) cv::GaussianBlur(img, img, cv::Size(0, 0), effects_.blur_sigma_px);
   if (effects_.exposure != 1.0) img.convertTo(img, -1, effects_.exposure, 0.0);
-  if (effects_.noise_sigma > 0.0) {
-    cv::RNG rng(mix_seed(effects_.seed, frame_index));
-    cv::Mat noise(img.size(), CV_16SC3);
-    rng.fill(noise, cv::RNG::NORMAL, 0.0, effects_.noise_sigma);
-    cv::Mat sum;
-    cv::add(img, noise, sum, cv::noArray(), CV_16S);
-    sum.convertTo(img, CV_8U);
-  }
+  noise_.add(img, frame_index);  // plugin/image_noise.h
   return img;
 }
 

@@ -6,23 +6,23 @@
 // intrinsics. Deterministic: the same scene, pose, bodies, seed and frame
 // index give the same image, bit for bit, whatever cv::setNumThreads says
 // (every pixel is computed independently, and every random number comes from
-// a cv::RNG seeded from (seed, frame index), never from cv::theRNG()).
+// a cv::RNG seeded from the seeds and the frame index, never from cv::theRNG()).
 //
 // What is drawn, in this order (later layers cover earlier ones):
 //  1. Sky and ground split by the TRUE horizon l = horizon_line(K, pose)
 //     (H&Z eq. 8.17): a pixel (u, v) is ground when l . [u v 1] > 0. The sky is
 //     a gradient from sky_horizon_rgb at the horizon to sky_top_rgb one focal
-//     length above it (in l's pixel distance). The ground is the mean
-//     ground_rgb times a seeded periodic texture tile mapped by the ground
-//     homography H = ground_homography(K, pose, down) (H&Z eq. 8.1; exact for a
-//     plane): cv::warpPerspective of the tile with BORDER_WRAP by
-//     T H^-1, T: (north, east) -> tile pixels, with the tile origin shifted by a
-//     whole number of tiles next to the camera (the tile repeats, so the
-//     image is unchanged; it keeps OpenCV's 16-bit map coordinates in range).
-//     The texture fades to the mean colour with the slant range
-//     r = h |m| / (n . m) (m = K^-1 [u v 1], n = down in C, h the height above
-//     the ground) between 0.25 and 0.5 of that range limit, so the ground far
-//     beyond the horizon never aliases, and the horizon stays a sharp edge.
+//     length above it (in l's pixel distance d; tabulated in steps of
+//     1 / kSkyLutPerPx px: the colour differs from the exact ramp by at most
+//     one rounding, < 0.1 level for the default colours). The ground is the
+//     mean ground_rgb times 1 + contrast (m - 128) / 128, m the texture
+//     modulation of plugin/ground_texture.h: the seeded periodic tile mapped
+//     by the ground homography H = ground_homography(K, pose, down) (H&Z
+//     eq. 8.1; exact for a plane), faded to the mean colour with the slant
+//     range, rendered at 1 / kGroundTextureDown of the resolution and
+//     interpolated up (the texture is a cue, its resolution no contract).
+//     The horizon stays a sharp, full-resolution edge: each pixel within half
+//     a pixel of l is blended by its ground coverage clamp(d + 0.5, 0, 1).
 //  2. Ground patches: the runway (asphalt, edge lines, centreline dashes,
 //     threshold bars) and each GroundMarker (cv::aruco::drawMarker of
 //     DICT_4X4_50 with a white quiet zone of one module around the black
@@ -40,15 +40,19 @@
 //     f R / sqrt(z^2 - R^2) (the silhouette cone) at the projected centre.
 //  4. Sensor effects: Gaussian blur (sigma in pixels), exposure gain (all
 //     channels times the gain, saturated), then additive Gaussian noise
-//     (sigma in 8-bit levels, independent per pixel and channel), in that order.
+//     (sigma in 8-bit levels, independent per pixel and channel within a
+//     frame; drawn from a precomputed pool at a seeded offset per frame, see
+//     plugin/image_noise.h for its statistics across frames), in that order.
 //
 // Ground beyond the horizon and points behind the camera: only pixels with
 // l . [u v 1] > 0 see the ground; a camera at or below the ground plane
 // (h <= 0) sees no ground (all sky), a camera looking straight down has no
 // horizon in view (l = (0, 0, 1): all ground).
 //
+// Cost (tests/bench/camera_bench.cpp, one thread): see README "Benchmarks".
+//
 // Source: Hartley & Zisserman, "Multiple View Geometry", 2nd ed., eqs. 6.8,
-// 8.1, 8.17; OpenCV 4.6 warpPerspective and aruco::drawMarker.
+// 8.1, 8.17; OpenCV 4.6 warpPerspective, resize and aruco::drawMarker.
 #include <opencv2/core.hpp>
 
 #include <Eigen/Core>
@@ -59,6 +63,7 @@
 
 #include "control/vision/ground_marker.h"
 #include "control/vision/pinhole_camera.h"
+#include "plugin/image_noise.h"
 
 namespace plugin {
 
@@ -110,7 +115,7 @@ class CameraRenderer {
   CameraRenderer(vision::Intrinsics k, CameraScene scene, ImageEffects effects = {});
 
   /// The image seen from `pose` with `bodies` in view. `frame_index` selects
-  /// the noise of this frame (noise seed = mix(effects.seed, frame_index)).
+  /// the noise of this frame (the pool offset drawn with seed mix_seed(effects.seed, frame_index)).
   cv::Mat render(const vision::CameraPose& pose, const std::vector<RenderBody>& bodies = {},
                  std::uint64_t frame_index = 0) const;
 
@@ -122,6 +127,8 @@ class CameraRenderer {
   static constexpr double near_m = 0.05;
   /// Side of the texture tile in pixels.
   static constexpr int tile_px = 256;
+  /// Steps per pixel of distance of the sky gradient's table (at most 65536 / f for a long focal length f).
+  static constexpr double kSkyLutPerPx = 4.0;
 
  private:
   struct Patch {
@@ -134,7 +141,11 @@ class CameraRenderer {
   vision::Intrinsics k_;
   CameraScene scene_;
   ImageEffects effects_;
-  cv::Mat tile_;  ///< CV_8UC1 texture, mean 128
+  cv::Mat tile_low_;  ///< CV_8UC1 texture tile reduced by kGroundTextureDown (plugin/ground_texture.h); empty: no texture
+  NoisePool noise_;   ///< plugin/image_noise.h
+  double sky_steps_per_px_ = kSkyLutPerPx;  ///< kSkyLutPerPx, fewer for a very long focal length
+  std::vector<cv::Vec3b> sky_lut_;          ///< sky colour by distance above the horizon, sky_steps_per_px_ per px
+  std::array<cv::Vec3b, 256> ground_lut_;   ///< ground colour by texture modulation
   std::vector<Patch> patches_;
 };
 

@@ -88,8 +88,11 @@ namespace {
 // bank-and-return scenario has the same camera and scene): 640 x 480, 60 deg,
 // 25 deg depression, noise sigma 2, the textured ground 600 m below, the
 // runway and 50 markers; the aircraft at its initial state (trimmed, 10 deg
-// bank, 2 deg nose-up). Arg 0: render only; arg 1: render + the scenario's
-// estimator (combined: landmarks + horizon). One thread.
+// bank, 2 deg nose-up). Arg 0: render; arg 1: the scenario's estimator
+// (combined: landmarks + horizon) on the first frame; arg 2: render + estimate
+// (issue 6 target <= 3 ms). One thread. (On this frame the horizon fit is
+// rejected, RANSAC takes a row of markers for the line, and roll and pitch come
+// from the landmarks.)
 void BM_CameraVisionScenario640x480(benchmark::State& state) {
   cv::setNumThreads(1);
   const aero::Scenario sc =
@@ -102,12 +105,13 @@ void BM_CameraVisionScenario640x480(benchmark::State& state) {
       plugin::camera_intrinsics(a.camera), plugin::camera_mount(a.camera), plugin::scene_markers(sc.scene),
       -sc.scene.ground_altitude_m, plugin::vision_settings(a.camera, a.vision),
       [](double, const aero::RigidBodyState&) { return cv::Mat(); });
-  const bool estimate = state.range(0) != 0;
+  const int mode = static_cast<int>(state.range(0));  // 0 render, 1 estimate, 2 both
+  const cv::Mat first = camera.render_alone(own, 0);
   std::uint64_t frame = 0;
   std::string status;
   for (auto _ : state) {
-    const cv::Mat img = camera.render_alone(own, frame++);
-    if (estimate) {
+    const cv::Mat img = mode == 1 ? first : camera.render_alone(own, frame++);
+    if (mode != 0) {
       const vision::AttitudeEstimate e = sensor.estimate(img);
       benchmark::DoNotOptimize(e.phi_rad);
       if (status.empty()) status = e.status;
@@ -117,6 +121,6 @@ void BM_CameraVisionScenario640x480(benchmark::State& state) {
   }
   state.SetLabel(status.substr(0, 60));
 }
-BENCHMARK(BM_CameraVisionScenario640x480)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_CameraVisionScenario640x480)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
