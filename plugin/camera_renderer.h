@@ -13,8 +13,9 @@
 //     (H&Z eq. 8.17): a pixel (u, v) is ground when l . [u v 1] > 0. The sky is
 //     a gradient from sky_horizon_rgb at the horizon to sky_top_rgb one focal
 //     length above it (in l's pixel distance d; tabulated in steps of
-//     1 / kSkyLutPerPx px: the colour differs from the exact ramp by at most
-//     one rounding, < 0.1 level for the default colours). The ground is the
+//     1 / kSkyLutPerPx px: before rounding to a level the colour is within
+//     half a step of the exact ramp, 0.015 level for the default colours at
+//     f = 554 px, so a pixel differs from it by at most one level). The ground is the
 //     mean ground_rgb times 1 + contrast (m - 128) / 128, m the texture
 //     modulation of plugin/ground_texture.h: the seeded periodic tile mapped
 //     by the ground homography H = ground_homography(K, pose, down) (H&Z
