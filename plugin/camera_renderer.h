@@ -14,7 +14,7 @@
 //     a gradient from sky_horizon_rgb at the horizon to sky_top_rgb one focal
 //     length above it (in l's pixel distance d; tabulated in steps of
 //     1 / kSkyLutPerPx px: before rounding to a level the colour is within
-//     half a step of the exact ramp, 0.015 level for the default colours at
+//     half a step of the exact ramp, 0.026 level for the default colours at
 //     f = 554 px, so a pixel differs from it by at most one level). The ground is the
 //     mean ground_rgb times 1 + contrast (m - 128) / 128, m the texture
 //     modulation of plugin/ground_texture.h: the seeded periodic tile mapped
