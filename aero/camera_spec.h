@@ -78,7 +78,7 @@ struct CameraSpec {
 enum class VisionEstimator { Horizon, Landmarks, Combined };
 enum class VisionOnLoss { Hold, IntegrateRates, Truth };
 /// What the controllers see between frames: the latest estimate held (zero-order
-/// hold, delayed by the latency), or the rate-aided blend of plugin/camera_vision_blend.h
+/// hold, delayed by the latency), or the rate-aided blend of control/vision/rate_blended_attitude.h
 /// (the gyro's Euler-rate integral, corrected toward each estimate at its capture time).
 enum class VisionBetweenFrames { Hold, IntegrateRates };
 

@@ -5,7 +5,7 @@
 #include <stdexcept>
 
 #include "plugin/camera_setup.h"
-#include "plugin/camera_vision_blend.h"
+#include "control/vision/rate_blended_attitude.h"
 
 namespace plugin {
 
@@ -43,9 +43,9 @@ VisionLink make_vision_link(const aero::Scenario& sc, std::size_t i, std::shared
       camera_intrinsics(a.camera), camera_mount(a.camera), scene_markers(sc.scene), -sc.scene.ground_altitude_m,
       vision_settings(a.camera, a.vision), std::move(frames));
   link.records = std::make_shared<std::vector<VisionRecord>>();
-  std::shared_ptr<RateBlendedAttitude> blend;
+  std::shared_ptr<vision::RateBlendedAttitude> blend;
   if (a.vision.between_frames == aero::VisionBetweenFrames::IntegrateRates) {
-    blend = std::make_shared<RateBlendedAttitude>(a.camera.rate_hz, a.camera.latency_s, a.vision.correction_time_s,
+    blend = std::make_shared<vision::RateBlendedAttitude>(a.camera.rate_hz, a.camera.latency_s, a.vision.correction_time_s,
                                                   a.vision.estimator != aero::VisionEstimator::Horizon);
   }
   link.source = [sensor = link.sensor, records = link.records, blend](double t, const aero::RigidBodyState& s,

@@ -8,7 +8,7 @@
 // log columns phi_est_rad, theta_est_rad, psi_est_rad, vision_valid,
 // vision_heading_valid, vision_t_capture_s. With `between_frames:
 // integrate_rates` the angles the controllers see are the sensor's estimates
-// blended with the gyro's rates (plugin/camera_vision_blend.h) instead of the
+// blended with the gyro's rates (control/vision/rate_blended_attitude.h) instead of the
 // sensor's held values.
 #include <memory>
 #include <string>

@@ -8,7 +8,7 @@
 # Twin: f4c_vision_localization_hold_truth.yaml (the same gusts, the truth).
 # Between frames the angles are the gyro's Euler-rate integral corrected toward
 # each estimate at its capture time with a 1-s time constant
-# (between_frames: integrate_rates, plugin/camera_vision_blend.h). With the
+# (between_frames: integrate_rates, control/vision/rate_blended_attitude.h). With the
 # held, delayed estimate (between_frames: hold) this loop diverges: the fast
 # roll loop (damping d0 = 0.2, phase margin about 23 deg) oscillates at about
 # 10 rad/s, where 50 ms of latency plus half a 30-Hz frame cost 39 deg of
@@ -39,7 +39,7 @@ aircraft:
     vision:
       estimator: combined       # landmarks when seen, else the horizon
       on_loss: integrate_rates
-      between_frames: integrate_rates   # gyro between frames, the camera corrects (plugin/camera_vision_blend.h)
+      between_frames: integrate_rates   # gyro between frames, the camera corrects (control/vision/rate_blended_attitude.h)
       correction_time_s: 1              # the blend's time constant: frame errors low-passed at 1 rad/s
       max_hold_s: 2
       feeds: [localization]

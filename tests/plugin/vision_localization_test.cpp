@@ -1,6 +1,6 @@
 // The localization controller (seed 001, section 3: law (44), filters (37))
 // fed by the camera (worlds/f4c_vision_localization_hold.yaml: 30 Hz, 50 ms,
-// rate-aided between frames, plugin/camera_vision_blend.h) against its
+// rate-aided between frames, control/vision/rate_blended_attitude.h) against its
 // truth-fed twin (f4c_vision_localization_hold_truth.yaml, the same gusts), on
 // the Bullet engine. Checked against:
 //  - the controller's own setpoints (LocalizationFlightController::setpoints_at,

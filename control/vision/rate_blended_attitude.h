@@ -35,7 +35,7 @@
 
 #include "control/vision/attitude_estimate.h"
 
-namespace plugin {
+namespace vision {
 
 class RateBlendedAttitude {
  public:
@@ -76,4 +76,4 @@ class RateBlendedAttitude {
   long n_attitude_ = 0, n_heading_ = 0;
 };
 
-}  // namespace plugin
+}  // namespace vision

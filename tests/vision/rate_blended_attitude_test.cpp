@@ -1,4 +1,4 @@
-// plugin::RateBlendedAttitude (plugin/camera_vision_blend.h), the rate-aided
+// vision::RateBlendedAttitude (control/vision/rate_blended_attitude.h), the rate-aided
 // camera attitude, against closed forms: a constant roll rate integrates to
 // p t exactly (trapezoid on a constant rate); with T = 0 the output is the
 // estimate at its capture time carried forward by the rates; with T > 0 a
@@ -12,7 +12,7 @@
 #include <cmath>
 #include <random>
 
-#include "plugin/camera_vision_blend.h"
+#include "control/vision/rate_blended_attitude.h"
 
 namespace {
 
@@ -31,7 +31,7 @@ vision::AttitudeEstimate estimate(double t_capture, double phi, double theta, do
 
 TEST(VisionBlend, ConstantRollRateIntegratesExactlyBetweenFrames) {
   // Wings level, theta = 0: phi_dot = p (thesis (2.22)); no estimate yet: dead reckoning from the alignment.
-  plugin::RateBlendedAttitude b(30.0, 0.05, 1.0, true);
+  vision::RateBlendedAttitude b(30.0, 0.05, 1.0, true);
   const Eigen::Vector3d w(0.1, 0.0, 0.0);
   vision::AttitudeEstimate none;
   Eigen::Vector3d x;
@@ -46,7 +46,7 @@ TEST(VisionBlend, ConstantRollRateIntegratesExactlyBetweenFrames) {
 TEST(VisionBlend, ZeroTimeConstantCarriesTheEstimateForwardFromItsCaptureTime) {
   // Truth phi(t) = 0.1 t (p = 0.1 at theta = 0). A frame captured at t_k = 0.2 s that says phi = 0.05
   // (0.03 rad above the truth 0.02), available at 0.25 s: from then on x = 0.05 + 0.1 (t - 0.2).
-  plugin::RateBlendedAttitude b(30.0, 0.05, 0.0, true);
+  vision::RateBlendedAttitude b(30.0, 0.05, 0.0, true);
   EXPECT_DOUBLE_EQ(b.gain(), 1.0);
   const Eigen::Vector3d w(0.1, 0.0, 0.0);
   vision::AttitudeEstimate latest;
@@ -70,7 +70,7 @@ TEST(VisionBlend, ABiasIsTakenUpAtTheFirstOrderRate) {
   // At rest, every frame says phi = 1 deg more than the truth 0: after k frames the offset is
   // (1 - (1 - g)^k) deg, g = 1 - exp(-h / T), here h = 0.1 s, T = 0.5 s (frames on the 0.01-s grid).
   const double h = 0.1, T = 0.5, g = 1.0 - std::exp(-h / T);
-  plugin::RateBlendedAttitude b(1.0 / h, 0.0, T, true);
+  vision::RateBlendedAttitude b(1.0 / h, 0.0, T, true);
   EXPECT_NEAR(b.gain(), g, 1e-15);
   vision::AttitudeEstimate latest;
   int frames = 0;
@@ -91,7 +91,7 @@ TEST(VisionBlend, ABiasIsTakenUpAtTheFirstOrderRate) {
 TEST(VisionBlend, WhiteFrameErrorsAreAttenuatedAsTheRecursionSays) {
   // sigma = 0.1 deg per frame, 30 Hz, T = 1 s: offset s.d. sigma (g / (2 - g))^1/2 = 0.0128 deg.
   const double rate = 30.0, T = 1.0, sigma = 0.1 * kDeg;
-  plugin::RateBlendedAttitude b(rate, 0.0, T, true);
+  vision::RateBlendedAttitude b(rate, 0.0, T, true);
   const double g = b.gain(), expected = sigma * std::sqrt(g / (2.0 - g));
   std::mt19937_64 rng(5);
   std::normal_distribution<double> n(0.0, sigma);
@@ -117,7 +117,7 @@ TEST(VisionBlend, OutputIsContinuousWithATimeConstantAndJumpsWithout) {
   // A 0.5 deg error in one frame: T = 0 jumps by 0.5 deg at its arrival; T = 1 s moves by at most
   // g * 0.5 deg in total, spread over h = 1/30 s (per 0.01-s step at most g * 0.5 * 0.01 / h).
   for (const double T : {0.0, 1.0}) {
-    plugin::RateBlendedAttitude b(30.0, 0.05, T, true);
+    vision::RateBlendedAttitude b(30.0, 0.05, T, true);
     vision::AttitudeEstimate latest;
     double prev = 0.0, largest_step = 0.0;
     for (int k = 0; k <= 30; ++k) {
@@ -137,15 +137,15 @@ TEST(VisionBlend, OutputIsContinuousWithATimeConstantAndJumpsWithout) {
 }
 
 TEST(VisionBlend, HeadingFromTheHorizonIsTheTruthAndBadArgumentsThrow) {
-  plugin::RateBlendedAttitude b(30.0, 0.05, 1.0, false);
+  vision::RateBlendedAttitude b(30.0, 0.05, 1.0, false);
   const Eigen::Vector3d x = b.update(0.0, Eigen::Vector3d(0, 0, 0.1), {}, Eigen::Vector3d(0, 0, 1.0));
   EXPECT_EQ(x.z(), 1.0);
   EXPECT_EQ(b.update(0.5, Eigen::Vector3d(0, 0, 0.1), {}, Eigen::Vector3d(0, 0, 1.2)).z(), 1.2);
   EXPECT_THROW(b.update(0.4, Eigen::Vector3d::Zero(), {}, Eigen::Vector3d::Zero()), std::invalid_argument);
-  EXPECT_THROW(plugin::RateBlendedAttitude(0.0, 0.05, 1.0, true), std::invalid_argument);
-  EXPECT_THROW(plugin::RateBlendedAttitude(30.0, -0.01, 1.0, true), std::invalid_argument);
-  EXPECT_THROW(plugin::RateBlendedAttitude(30.0, 0.05, -1.0, true), std::invalid_argument);
-  EXPECT_THROW(plugin::RateBlendedAttitude(30.0, 0.05, std::nan(""), true), std::invalid_argument);
+  EXPECT_THROW(vision::RateBlendedAttitude(0.0, 0.05, 1.0, true), std::invalid_argument);
+  EXPECT_THROW(vision::RateBlendedAttitude(30.0, -0.01, 1.0, true), std::invalid_argument);
+  EXPECT_THROW(vision::RateBlendedAttitude(30.0, 0.05, -1.0, true), std::invalid_argument);
+  EXPECT_THROW(vision::RateBlendedAttitude(30.0, 0.05, std::nan(""), true), std::invalid_argument);
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-#include "plugin/camera_vision_blend.h"
+#include "control/vision/rate_blended_attitude.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 
 #include "aero/rotation.h"
 
-namespace plugin {
+namespace vision {
 namespace {
 
 double wrap_pi(double a) {
@@ -96,4 +96,4 @@ Eigen::Vector3d RateBlendedAttitude::update(double t_s, const Eigen::Vector3d& w
   return out_;
 }
 
-}  // namespace plugin
+}  // namespace vision
