@@ -24,6 +24,7 @@
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <vector>
 
 #include "aero/routh_hurwitz.h"
 #include "control/feedback.h"
@@ -258,7 +259,9 @@ TEST(GainDesign, ThesisPhugoidDampingLandsNearKTheta0p1) {
   for (int i = 0; i <= 5000; ++i) {
     const double k = -0.5 * i / 5000.0;
     const auto cl = control::close_loop(sys, {"theta", "delta_e", k});
-    const auto* m = aero::find_mode(aero::modal_analysis(cl.A, cl.state_names, f4c::kV0_m_s), "phugoid");
+    // The modes are kept: find_mode points into them (a temporary vector here read freed memory, ASan).
+    const std::vector<aero::Mode> modes = aero::modal_analysis(cl.A, cl.state_names, f4c::kV0_m_s);
+    const auto* m = aero::find_mode(modes, "phugoid");
     if (m && m->zeta >= 0.49) {
       brute = k;
       break;
@@ -339,7 +342,8 @@ TEST(GainDesign, F4cRollLoopFollowsTheDutchRollBranchNotItsLabel) {
   {
     const double k = 0.4;
     const auto cl = control::close_loop(s.sys, {"phi", "delta_a", k});
-    const auto* dr = aero::find_mode(aero::modal_analysis(cl.A, cl.state_names, s.V_m_s), "dutch_roll");
+    const std::vector<aero::Mode> modes = aero::modal_analysis(cl.A, cl.state_names, s.V_m_s);  // kept: dr points into it
+    const auto* dr = aero::find_mode(modes, "dutch_roll");
     ASSERT_NE(dr, nullptr);
     EXPECT_GT(std::abs(dr->zeta - damping_of(t.p[3750])), 0.1) << "label on another pair at K = 0.375";
   }
@@ -425,6 +429,21 @@ TEST(RootLocus, ErrorsAreClear) {
                std::invalid_argument);
 }
 
+// The 500-ms budget is for an optimized build; AddressSanitizer (.ci/run's
+// asan-tests, -O1 plus shadow checks, measured 1065 ms on the loaded CI
+// machine) gets 10 times that, so the test still catches a run gone quadratic.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr double kSanitizerSlowdown = 10.0;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr double kSanitizerSlowdown = 10.0;
+#else
+constexpr double kSanitizerSlowdown = 1.0;
+#endif
+#else
+constexpr double kSanitizerSlowdown = 1.0;
+#endif
+
 TEST(RootLocus, ThousandGainsAreFast) {
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<double> g(1000);
@@ -432,7 +451,7 @@ TEST(RootLocus, ThousandGainsAreFast) {
   const control::RootLocus rl = control::root_locus(f4c_longitudinal(), "theta", "delta_e", g);
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_GE(rl.gains.size(), 1000u);
-  EXPECT_LT(ms, 500.0);
+  EXPECT_LT(ms, 500.0 * kSanitizerSlowdown);
 }
 
 }  // namespace
