@@ -1,6 +1,15 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Per-test timeout: 300 s; under AddressSanitizer (the asan-tests gate) 900 s:
+# the slowest test there, HorizonEstimator.GridWithGaussianNoise, took 265 s
+# on the loaded 2-core machine (16 s in Release), too close to 300 s.
+if(AEROBULLET_SANITIZE)
+  set(aerobullet_test_timeout_s 900)
+else()
+  set(aerobullet_test_timeout_s 300)
+endif()
+
 # One test executable per source folder; files mirror the sources
 # (tests/aero/trim_test.cpp tests aero/trim.h).
 function(aerobullet_test_suite name folder)
@@ -12,7 +21,7 @@ function(aerobullet_test_suite name folder)
   target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main aerobullet_warnings)
   target_compile_definitions(${name} PRIVATE AEROBULLET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_MODE PRE_TEST
-                       PROPERTIES TIMEOUT 300)
+                       PROPERTIES TIMEOUT ${aerobullet_test_timeout_s})
 endfunction()
 
 aerobullet_test_suite(aero_tests aero aerobullet_aero yaml-cpp)
@@ -30,7 +39,7 @@ endif()
 # The exported CMake package works for a downstream project (install + find_package).
 add_test(NAME PackageConsumer.FindPackageAndLinkAero
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/run_consumer.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-set_tests_properties(PackageConsumer.FindPackageAndLinkAero PROPERTIES TIMEOUT 300)
+set_tests_properties(PackageConsumer.FindPackageAndLinkAero PROPERTIES TIMEOUT ${aerobullet_test_timeout_s})
 if(AEROBULLET_SANITIZE)
   # The installed libraries are instrumented: the consumer compiles and links with the same runtime.
   set_tests_properties(PackageConsumer.FindPackageAndLinkAero PROPERTIES ENVIRONMENT
