@@ -30,6 +30,7 @@
 #include "aero/rotation.h"
 #include "aero/scenario_loader.h"
 #include "plugin/scenario_runner.h"
+#include "tests/sanitizer.h"
 
 namespace {
 
@@ -156,7 +157,13 @@ TEST_P(LongRunTest, OneHourWithThePitchSasStaysFiniteAtTheTrimWithoutMemoryGrowt
   ASSERT_GT(r.rss_10_min_kB, 0);
   ASSERT_GT(r.rss_60_min_kB, 0);
   const long log_kB = static_cast<long>(3000 * sizeof(control::FlightSample) / 1024);
-  EXPECT_LE(r.rss_60_min_kB - r.rss_10_min_kB, log_kB + 512);
+  // Under AddressSanitizer freed blocks sit in its quarantine (up to 256 MB)
+  // instead of being reused, so VmRSS grows with every allocation and says
+  // nothing about leaks; there LeakSanitizer (detect_leaks=1 in .ci/run) fails
+  // the run at exit on any block still unreachable instead.
+  if (!test_build::kAddressSanitizer) {
+    EXPECT_LE(r.rss_60_min_kB - r.rss_10_min_kB, log_kB + 512);
+  }
   rusage ru{};
   getrusage(RUSAGE_SELF, &ru);
 
