@@ -53,7 +53,7 @@ RankReport report(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, double rel
   out.n = static_cast<int>(n);
   Eigen::EigenSolver<Eigen::MatrixXd> es(A, /*computeEigenvectors=*/false);
   if (es.info() != Eigen::Success) throw std::runtime_error("controllability: eigenvalue iteration failed");
-  const Eigen::VectorXcd lambda = es.eigenvalues();
+  const Eigen::VectorXcd& lambda = es.eigenvalues();
   double rho = lambda.cwiseAbs().maxCoeff();
   if (rho == 0.0) rho = A.norm();
   if (rho == 0.0) rho = 1.0;

@@ -323,7 +323,7 @@ VisionSpec read_vision(const Section& aircraft_entry, const std::vector<Controll
     const YAML::Node n = f->value[i];
     const std::string field = s->field("feeds") + "[" + std::to_string(i) + "]";
     if (!n.IsScalar()) r.fail(n.Mark(), field, "must be an index or a controller type, got " + describe_kind(n), fix);
-    const std::string text = n.Scalar();
+    const std::string& text = n.Scalar();
     int index = -1;
     std::vector<std::string> types;
     for (std::size_t c = 0; c < controllers.size(); ++c) {

@@ -119,8 +119,8 @@ void short_period(const aero::Mode& m, const Context& c, ModeQualities& q) {
   q.checks.push_back(make_check(p, "zeta_sp", "short-period zeta", "", m.zeta, min2, LimitKind::Minimum, 2, w));
   q.checks.push_back(make_check(p, "zeta_sp", "short-period zeta", "", m.zeta, max2, LimitKind::Maximum, 2, w));
   q.checks.push_back(make_check(p, "zeta_sp", "short-period zeta", "", m.zeta, min3, LimitKind::Minimum, 3, w));
-  q.notes.push_back("short-period frequency and n/alpha (3.2.2.1.1, figures 1-3) not checked");
-  q.notes.push_back("table IV footnote (Level 3 minimum reducible above 20,000 ft by the procuring activity) not applied");
+  q.notes.emplace_back("short-period frequency and n/alpha (3.2.2.1.1, figures 1-3) not checked");
+  q.notes.emplace_back("table IV footnote (Level 3 minimum reducible above 20,000 ft by the procuring activity) not applied");
 }
 
 // 3.3.1.1 Dutch roll, table VI.  A negative entry means "no limit" (the table's "-").
@@ -161,7 +161,7 @@ void dutch_roll(const aero::Mode& m, const Context& c, ModeQualities& q) {
     const double x = m.wn_rad_s * m.wn_rad_s * *c.options.dutch_roll_phi_over_beta;
     if (x > 20.0) raise_x = x - 20.0;
   } else {
-    q.notes.push_back("|phi/beta|_d not given: the wn_d^2 |phi/beta|_d > 20 increase of the zeta_d wn_d minimum "
+    q.notes.emplace_back("|phi/beta|_d not given: the wn_d^2 |phi/beta|_d > 20 increase of the zeta_d wn_d minimum "
                       "(3.3.1.1) not checked");
   }
   const double zeta_wn = m.zeta * m.wn_rad_s;
@@ -183,7 +183,7 @@ void dutch_roll(const aero::Mode& m, const Context& c, ModeQualities& q) {
                                   LimitKind::Minimum, L, where[i]));
   }
   if (c.cls == AircraftClass::III)
-    q.notes.push_back("Class III exemption from the minimum wn_d (table VI footnote **) not applied");
+    q.notes.emplace_back("Class III exemption from the minimum wn_d (table VI footnote **) not applied");
 }
 
 // 3.3.1.2 roll mode, table VII.

@@ -54,6 +54,7 @@ constexpr int kShift = 4;  // fillConvexPoly's fractional bits
 
 std::vector<cv::Point> fixed_points(const std::vector<Eigen::Vector2d>& uv, double dx, double dy) {
   std::vector<cv::Point> pts;
+  pts.reserve(uv.size());
   for (const auto& q : uv) {
     pts.emplace_back(static_cast<int>(std::lround((q.x() - dx) * (1 << kShift))),
                      static_cast<int>(std::lround((q.y() - dy) * (1 << kShift))));
@@ -306,6 +307,7 @@ cv::Mat CameraRenderer::render(const vision::CameraPose& pose, const std::vector
   }
 
   std::vector<std::pair<double, const RenderBody*>> order;
+  order.reserve(bodies.size());
   for (const RenderBody& b : bodies) order.emplace_back((b.p_N_m - pose.c_N_m).squaredNorm(), &b);
   std::sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
   for (const auto& [dist, b] : order) draw_body(img, pose, *b);

@@ -23,7 +23,8 @@ vision::VisionSensorSettings vision_settings(const aero::CameraSpec& camera, con
   return s;
 }
 
-VisionLink make_vision_link(const aero::Scenario& sc, std::size_t i, std::shared_ptr<const WorldSnapshot> world) {
+VisionLink make_vision_link(const aero::Scenario& sc, std::size_t i,
+                            const std::shared_ptr<const WorldSnapshot>& world) {
   if (i >= sc.aircraft.size() || !sc.aircraft[i].camera.present || !sc.aircraft[i].vision.present) {
     throw std::invalid_argument("make_vision_link: aircraft " + std::to_string(i) + " has no camera and vision");
   }

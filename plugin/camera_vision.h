@@ -58,7 +58,7 @@ struct VisionLink {
 /// fed with the true body rates; on_loss then only matters for the sensor's
 /// lost flags (a channel without estimates runs on the rates).
 VisionLink make_vision_link(const aero::Scenario& sc, std::size_t aircraft_index,
-                            std::shared_ptr<const WorldSnapshot> world);
+                            const std::shared_ptr<const WorldSnapshot>& world);
 
 /// phi_est_rad, theta_est_rad, psi_est_rad, vision_valid, vision_heading_valid (1 / 0),
 /// vision_t_capture_s (the capture time of the estimate's frame).

@@ -31,7 +31,7 @@ cv::Mat make_texture_tile(std::uint64_t seed, int n) {
         const int x0 = static_cast<int>(gx) % cells, x1 = (x0 + 1) % cells;
         double tx = gx - std::floor(gx);
         tx = tx * tx * (3 - 2 * tx);
-        const auto at = [&](int yy, int xx) { return lat[static_cast<std::size_t>(yy * cells + xx)]; };
+        const auto at = [&](int yy, int xx) { return lat[static_cast<std::size_t>(yy) * static_cast<std::size_t>(cells) + static_cast<std::size_t>(xx)]; };
         const double a = at(y0, x0) * (1 - tx) + at(y0, x1) * tx;
         const double b = at(y1, x0) * (1 - tx) + at(y1, x1) * tx;
         row[x] += static_cast<float>(amp * (a * (1 - ty) + b * ty));

@@ -68,7 +68,7 @@ CrosscheckResult crosscheck(const aero::Scenario& scenario, const std::vector<do
   one.output.log_every = 1;
 
   std::vector<std::string> engines = {"bullet"};
-  if (include_linear && aircraft) engines.push_back("linear");
+  if (include_linear && aircraft) engines.emplace_back("linear");
   for (double dt : dts) {
     plugin::RunOverrides ref_o;
     ref_o.engine = aero::EngineKind::Native;

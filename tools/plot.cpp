@@ -160,7 +160,7 @@ void plot_loglog(const std::vector<XyCurve>& curves, const std::string& title, c
 void plot_root_locus(const RootLocusPlot& plot, const std::string& title, const std::string& png_path) {
   TempDir dir;
   const auto write_points = [&dir](const std::string& name, const std::vector<std::complex<double>>& pts) {
-    const std::string f = (dir.path / name).string();
+    std::string f = (dir.path / name).string();
     std::ofstream out(f);
     out.precision(17);
     for (const auto& p : pts) out << p.real() << " " << p.imag() << "\n";

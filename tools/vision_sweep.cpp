@@ -164,6 +164,7 @@ std::vector<SweepRow> run_vision_sweep(const aero::Scenario& sc, const std::vect
                                        const std::function<bool()>& stop_requested) {
   const std::size_t judged = vision_aircraft_index(sc);
   std::vector<aero::Scenario> scenarios;  // built first: bad timing throws before any flight
+  scenarios.reserve(cases.size());
   for (const SweepCase& c : cases) scenarios.push_back(with_camera_timing(sc, c));
   const std::size_t total = cases.size() + 1;
   std::size_t done = 0;

@@ -68,7 +68,7 @@ void VisionSensorSettings::validate() const {
 
 VisionAttitudeSensor::VisionAttitudeSensor(Intrinsics k, CameraMount mount, std::vector<GroundMarker> markers,
                                            double ground_down_m, VisionSensorSettings settings, FrameSource frames)
-    : k_(k), mount_(std::move(mount)), settings_(std::move(settings)), frames_(std::move(frames)) {
+    : k_(k), mount_(std::move(mount)), settings_(settings), frames_(std::move(frames)) {
   k_.validate();
   settings_.validate();
   if (!frames_) throw std::invalid_argument("VisionAttitudeSensor: the FrameSource is empty");

@@ -197,7 +197,7 @@ HorizonFit fit_horizon(const cv::Mat& bgr, const Intrinsics& k, const HorizonSet
   cv::compare(s, cv::Scalar(t), sky, cv::CMP_GT);
   // 3. boundary points
   std::vector<cv::Point2f> pts;
-  pts.reserve(static_cast<size_t>(2 * (s.cols + s.rows)));
+  pts.reserve(2 * static_cast<size_t>(s.cols + s.rows));
   crossings(s, sky, t, pts);
   fit.points = static_cast<int>(pts.size());
   if (fit.points < settings.min_points) {

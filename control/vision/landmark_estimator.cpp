@@ -112,6 +112,7 @@ AttitudeEstimate LandmarkEstimator::estimate_from_detections(const std::vector<M
     return e;
   }
   ref /= static_cast<double>(obj_N.size());
+  obj.reserve(obj_N.size());
   for (const auto& p : obj_N) obj.emplace_back(p.x() - ref.x(), p.y() - ref.y(), p.z() - ref.z());
   cv::Mat K;
   cv::eigen2cv(k_.K(), K);  // declared in opencv2/core/eigen.hpp
