@@ -12,6 +12,17 @@ endif()
 option(AEROBULLET_BUILD_TESTS "Build the unit tests" ON)
 option(AEROBULLET_BUILD_BENCHMARKS "Build the Google Benchmark suites" ON)
 option(AEROBULLET_WERROR "Treat warnings in the project's own code as errors" OFF)
+# Unity build: each target compiles its sources in batches of up to 8 files per
+# translation unit, so the Eigen decompositions (EigenSolver, JacobiSVD,
+# ComplexSchur, ...) that several files of a target instantiate are compiled
+# once per batch instead of once per file: the whole build takes about half
+# the CPU time (issue 7: the CI's gated run on 2 cores). OFF builds file by
+# file (the clang-tidy stage's compile database is configured that way).
+option(AEROBULLET_UNITY_BUILD "Compile each target in batches of source files (faster full builds)" ON)
+if(AEROBULLET_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ON)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
+endif()
 # AEROBULLET_SANITIZE (ASan + UBSan everywhere) and AEROBULLET_FUZZ (libFuzzer targets, clang).
 include(cmake/aerobulletSanitizers.cmake)
 

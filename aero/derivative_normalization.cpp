@@ -7,7 +7,7 @@
 namespace aero {
 namespace {
 
-using D = DimensionalDerivatives;
+using Dim = DimensionalDerivatives;
 
 void require_positive(double x, const char* what) {
   if (!(std::isfinite(x) && x > 0.0)) {
@@ -24,10 +24,10 @@ void check_geometry(const ReferenceGeometry& g, double rho, double V) {
   require_positive(g.b_m, "span b_m");
 }
 
-void set_thrust_column(D& out, const ThrustModel& t) {
-  out.wrt_control(D::X, D::THRUST) = t.X_per_N;
-  out.wrt_control(D::Z, D::THRUST) = t.Z_per_N;
-  out.wrt_control(D::M, D::THRUST) = t.M_m;
+void set_thrust_column(Dim& out, const ThrustModel& t) {
+  out.wrt_control(Dim::X, Dim::THRUST) = t.X_per_N;
+  out.wrt_control(Dim::Z, Dim::THRUST) = t.Z_per_N;
+  out.wrt_control(Dim::M, Dim::THRUST) = t.M_m;
 }
 
 }  // namespace
@@ -41,42 +41,42 @@ DimensionalDerivatives dimensional_from_cook(const CookDerivatives& d, const Ref
   const double k_vel = qV * S;                        // velocity derivatives, forces
   const double k_acc = 0.5 * rho_kg_m3 * S;           // acceleration derivatives, forces
 
-  D out;
+  Dim out;
   auto& A = out.wrt_state;
   // Longitudinal, Cook Tables 4.1/4.2.
-  A(D::X, D::U) = d.X_u * k_vel;
-  A(D::X, D::W) = d.X_w * k_vel;
-  A(D::X, D::Q) = d.X_q * k_vel * c;
-  A(D::Z, D::U) = d.Z_u * k_vel;
-  A(D::Z, D::W) = d.Z_w * k_vel;
-  A(D::Z, D::Q) = d.Z_q * k_vel * c;
-  A(D::M, D::U) = d.M_u * k_vel * c;
-  A(D::M, D::W) = d.M_w * k_vel * c;
-  A(D::M, D::Q) = d.M_q * k_vel * c * c;
-  out.wrt_wdot(D::X) = d.X_wdot * k_acc * c;
-  out.wrt_wdot(D::Z) = d.Z_wdot * k_acc * c;
-  out.wrt_wdot(D::M) = d.M_wdot * k_acc * c * c;
+  A(Dim::X, Dim::U) = d.X_u * k_vel;
+  A(Dim::X, Dim::W) = d.X_w * k_vel;
+  A(Dim::X, Dim::Q) = d.X_q * k_vel * c;
+  A(Dim::Z, Dim::U) = d.Z_u * k_vel;
+  A(Dim::Z, Dim::W) = d.Z_w * k_vel;
+  A(Dim::Z, Dim::Q) = d.Z_q * k_vel * c;
+  A(Dim::M, Dim::U) = d.M_u * k_vel * c;
+  A(Dim::M, Dim::W) = d.M_w * k_vel * c;
+  A(Dim::M, Dim::Q) = d.M_q * k_vel * c * c;
+  out.wrt_wdot(Dim::X) = d.X_wdot * k_acc * c;
+  out.wrt_wdot(Dim::Z) = d.Z_wdot * k_acc * c;
+  out.wrt_wdot(Dim::M) = d.M_wdot * k_acc * c * c;
   // Lateral, Cook Tables 4.4/4.5.
-  A(D::Y, D::V) = d.Y_v * k_vel;
-  A(D::Y, D::P) = d.Y_p * k_vel * b;
-  A(D::Y, D::R) = d.Y_r * k_vel * b;
-  A(D::L, D::V) = d.L_v * k_vel * b;
-  A(D::L, D::P) = d.L_p * k_vel * b * b;
-  A(D::L, D::R) = d.L_r * k_vel * b * b;
-  A(D::N, D::V) = d.N_v * k_vel * b;
-  A(D::N, D::P) = d.N_p * k_vel * b * b;
-  A(D::N, D::R) = d.N_r * k_vel * b * b;
+  A(Dim::Y, Dim::V) = d.Y_v * k_vel;
+  A(Dim::Y, Dim::P) = d.Y_p * k_vel * b;
+  A(Dim::Y, Dim::R) = d.Y_r * k_vel * b;
+  A(Dim::L, Dim::V) = d.L_v * k_vel * b;
+  A(Dim::L, Dim::P) = d.L_p * k_vel * b * b;
+  A(Dim::L, Dim::R) = d.L_r * k_vel * b * b;
+  A(Dim::N, Dim::V) = d.N_v * k_vel * b;
+  A(Dim::N, Dim::P) = d.N_p * k_vel * b * b;
+  A(Dim::N, Dim::R) = d.N_r * k_vel * b * b;
   // Controls.
   auto& B = out.wrt_control;
-  B(D::X, D::DELTA_E) = d.X_de * qbar * S;
-  B(D::Z, D::DELTA_E) = d.Z_de * qbar * S;
-  B(D::M, D::DELTA_E) = d.M_de * qbar * S * c;
-  B(D::Y, D::DELTA_A) = d.Y_da * qbar * S;
-  B(D::Y, D::DELTA_R) = d.Y_dr * qbar * S;
-  B(D::L, D::DELTA_A) = d.L_da * qbar * S * b;
-  B(D::L, D::DELTA_R) = d.L_dr * qbar * S * b;
-  B(D::N, D::DELTA_A) = d.N_da * qbar * S * b;
-  B(D::N, D::DELTA_R) = d.N_dr * qbar * S * b;
+  B(Dim::X, Dim::DELTA_E) = d.X_de * qbar * S;
+  B(Dim::Z, Dim::DELTA_E) = d.Z_de * qbar * S;
+  B(Dim::M, Dim::DELTA_E) = d.M_de * qbar * S * c;
+  B(Dim::Y, Dim::DELTA_A) = d.Y_da * qbar * S;
+  B(Dim::Y, Dim::DELTA_R) = d.Y_dr * qbar * S;
+  B(Dim::L, Dim::DELTA_A) = d.L_da * qbar * S * b;
+  B(Dim::L, Dim::DELTA_R) = d.L_dr * qbar * S * b;
+  B(Dim::N, Dim::DELTA_A) = d.N_da * qbar * S * b;
+  B(Dim::N, Dim::DELTA_R) = d.N_dr * qbar * S * b;
   set_thrust_column(out, thrust);
   return out;
 }
@@ -121,21 +121,21 @@ DimensionalDerivatives dimensional_from_coefficients(const AeroCoefficients& k, 
   const Eigen::Vector3d m_alpha(0.0, c * k.Cma, 0.0);
   const Eigen::Vector3d m_beta(b * k.Clb, 0.0, b * k.Cnb);
 
-  D out;
+  Dim out;
   // d(qbar S x)/d v_B = rho V S x dV^T + qbar S (x_alpha dalpha^T + x_beta dbeta^T).
-  out.wrt_state.block<3, 3>(D::X, D::U) =
+  out.wrt_state.block<3, 3>(Dim::X, Dim::U) =
       rho * V * S * f * dV.transpose() + qbar * S * (f_alpha * dalpha.transpose() + f_beta * dbeta.transpose());
-  out.wrt_state.block<3, 3>(D::L, D::U) =
+  out.wrt_state.block<3, 3>(Dim::L, Dim::U) =
       rho * V * S * m * dV.transpose() + qbar * S * (m_alpha * dalpha.transpose() + m_beta * dbeta.transpose());
 
   // Rates: p^ = p b / 2V, q^ = q cbar / 2V, r^ = r b / 2V.
   const double kb = qbar * S * b / (2.0 * V), kc = qbar * S * c / (2.0 * V);
-  out.wrt_state.block<3, 1>(D::X, D::P) = kb * k.CYp * yW;
-  out.wrt_state.block<3, 1>(D::X, D::Q) = kc * (-k.CLq) * zW;
-  out.wrt_state.block<3, 1>(D::X, D::R) = kb * k.CYr * yW;
-  out.wrt_state.block<3, 1>(D::L, D::P) = kb * Eigen::Vector3d(b * k.Clp, 0.0, b * k.Cnp);
-  out.wrt_state.block<3, 1>(D::L, D::Q) = kc * Eigen::Vector3d(0.0, c * k.Cmq, 0.0);
-  out.wrt_state.block<3, 1>(D::L, D::R) = kb * Eigen::Vector3d(b * k.Clr, 0.0, b * k.Cnr);
+  out.wrt_state.block<3, 1>(Dim::X, Dim::P) = kb * k.CYp * yW;
+  out.wrt_state.block<3, 1>(Dim::X, Dim::Q) = kc * (-k.CLq) * zW;
+  out.wrt_state.block<3, 1>(Dim::X, Dim::R) = kb * k.CYr * yW;
+  out.wrt_state.block<3, 1>(Dim::L, Dim::P) = kb * Eigen::Vector3d(b * k.Clp, 0.0, b * k.Cnp);
+  out.wrt_state.block<3, 1>(Dim::L, Dim::Q) = kc * Eigen::Vector3d(0.0, c * k.Cmq, 0.0);
+  out.wrt_state.block<3, 1>(Dim::L, Dim::R) = kb * Eigen::Vector3d(b * k.Clr, 0.0, b * k.Cnr);
 
   // alpha_dot^ = alpha_dot cbar / 2V, alpha_dot = dalpha . v_B_dot = (cos a w_dot - sin a u_dot) / V.
   Eigen::Matrix<double, 6, 1> d_dalphadot;
@@ -145,12 +145,12 @@ DimensionalDerivatives dimensional_from_coefficients(const AeroCoefficients& k, 
   out.wrt_udot = d_dalphadot * dalpha.x();
 
   // Controls.
-  out.wrt_control.block<3, 1>(D::X, D::DELTA_E) = qbar * S * (-k.CDde * xW - k.CLde * zW);
-  out.wrt_control.block<3, 1>(D::L, D::DELTA_E) = qbar * S * Eigen::Vector3d(0.0, c * k.Cmde, 0.0);
-  out.wrt_control.block<3, 1>(D::X, D::DELTA_A) = qbar * S * k.CYda * yW;
-  out.wrt_control.block<3, 1>(D::L, D::DELTA_A) = qbar * S * b * Eigen::Vector3d(k.Clda, 0.0, k.Cnda);
-  out.wrt_control.block<3, 1>(D::X, D::DELTA_R) = qbar * S * k.CYdr * yW;
-  out.wrt_control.block<3, 1>(D::L, D::DELTA_R) = qbar * S * b * Eigen::Vector3d(k.Cldr, 0.0, k.Cndr);
+  out.wrt_control.block<3, 1>(Dim::X, Dim::DELTA_E) = qbar * S * (-k.CDde * xW - k.CLde * zW);
+  out.wrt_control.block<3, 1>(Dim::L, Dim::DELTA_E) = qbar * S * Eigen::Vector3d(0.0, c * k.Cmde, 0.0);
+  out.wrt_control.block<3, 1>(Dim::X, Dim::DELTA_A) = qbar * S * k.CYda * yW;
+  out.wrt_control.block<3, 1>(Dim::L, Dim::DELTA_A) = qbar * S * b * Eigen::Vector3d(k.Clda, 0.0, k.Cnda);
+  out.wrt_control.block<3, 1>(Dim::X, Dim::DELTA_R) = qbar * S * k.CYdr * yW;
+  out.wrt_control.block<3, 1>(Dim::L, Dim::DELTA_R) = qbar * S * b * Eigen::Vector3d(k.Cldr, 0.0, k.Cndr);
   set_thrust_column(out, thrust);
   return out;
 }

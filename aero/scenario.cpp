@@ -2,6 +2,9 @@
 
 #include "aero/linearize.h"
 
+#include <stdexcept>
+#include <string>
+
 namespace aero {
 
 const char* to_string(EngineKind kind) {
@@ -11,6 +14,12 @@ const char* to_string(EngineKind kind) {
     case EngineKind::Linear: return "linear";
   }
   return "?";
+}
+
+EngineKind engine_kind_from(const std::string& name) {
+  for (const EngineKind k : {EngineKind::Bullet, EngineKind::Native, EngineKind::Linear})
+    if (name == to_string(k)) return k;
+  throw std::invalid_argument("unknown engine \"" + name + "\" (expected bullet, native or linear)");
 }
 
 const char* to_string(IntegratorKind kind) {

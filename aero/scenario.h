@@ -189,6 +189,8 @@ struct Scenario {
 // ---- names ----------------------------------------------------------------------------------------
 
 const char* to_string(EngineKind kind);          ///< "bullet", "native", "linear"
+/// The engine named "bullet", "native" or "linear"; throws std::invalid_argument naming any other.
+EngineKind engine_kind_from(const std::string& name);
 const char* to_string(IntegratorKind kind);      ///< "rk4", "dormand_prince", "abm"
 const char* to_string(WorldUpAxis axis);         ///< "y", "z"
 const char* to_string(GroundContact contact);    ///< "stop", "physical"

@@ -45,10 +45,7 @@ using namespace yaml_fields;
 namespace {
 
 constexpr long long kMaxSeed = 9007199254740992LL;  // 2^53: every whole number below is exact in YAML's double
-const Alts kNorth = {{"north_m", 1.0}, {"north_ft", kFt}};
-const Alts kEast = {{"east_m", 1.0}, {"east_ft", kFt}};
-const Alts kHeading = {{"heading_deg", kDeg}, {"heading_rad", 1.0}};
-const Alts kLength = {{"length_m", 1.0}, {"length_ft", kFt}};
+const Alts kCameraHeading = {{"heading_deg", kDeg}, {"heading_rad", 1.0}};
 const Alts kWidth = {{"width_m", 1.0}, {"width_ft", kFt}};
 const Alts kSize = {{"size_m", 1.0}, {"size_ft", kFt}};
 const Alts kYaw = {{"yaw_deg", kDeg}, {"yaw_rad", 1.0}};
@@ -90,13 +87,13 @@ double non_negative(const Section& s, const Alts& alts, double def, const std::s
 
 RunwaySpec read_runway(const Section& scene) {
   RunwaySpec rw;
-  const auto s = scene.sub("runway", keys_of({&kNorth, &kEast, &kHeading, &kLength, &kWidth}, {"markings"}),
+  const auto s = scene.sub("runway", keys_of({&kNorth, &kEast, &kCameraHeading, &kLength, &kWidth}, {"markings"}),
                            "the runway (north_m, east_m, heading_deg, length_m, width_m, markings)", false);
   if (!s) return rw;
   rw.present = true;
   rw.north_m = s->quantity(kNorth, false, 0.0, "the runway centre's north coordinate").si;
   rw.east_m = s->quantity(kEast, false, 0.0, "the runway centre's east coordinate").si;
-  const Quantity h = s->quantity(kHeading, false, 0.0, "the runway heading from north");
+  const Quantity h = s->quantity(kCameraHeading, false, 0.0, "the runway heading from north");
   require_abs_below(s->reader(), h, 2.0 * M_PI + 1e-12, "360 deg");
   rw.heading_rad = h.si;
   rw.length_m = positive(*s, kLength, rw.length_m, "the runway length");

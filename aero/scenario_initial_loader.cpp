@@ -19,9 +19,6 @@ using namespace yaml_fields;
 
 namespace {
 
-const Alts kNorth = {{"north_m", 1.0}, {"north_ft", kFt}};
-const Alts kEast = {{"east_m", 1.0}, {"east_ft", kFt}};
-const Alts kAltitude = {{"altitude_m", 1.0}, {"altitude_ft", kFt}};
 const Alts kU = {{"u_m_s", 1.0}, {"u_ft_s", kFt}, {"u_kt", kKt}};
 const Alts kV = {{"v_m_s", 1.0}, {"v_ft_s", kFt}, {"v_kt", kKt}};
 const Alts kW = {{"w_m_s", 1.0}, {"w_ft_s", kFt}, {"w_kt", kKt}};

@@ -10,6 +10,13 @@
 
 namespace aero::scenario_detail {
 
+/// The altitude keys every scenario section accepts (initial state, trim, ground).
+inline const yaml_fields::Alts kAltitude = {{"altitude_m", 1.0}, {"altitude_ft", yaml_fields::kFt}};
+/// Position and length keys shared by the initial-state, camera and scene sections.
+inline const yaml_fields::Alts kNorth = {{"north_m", 1.0}, {"north_ft", yaml_fields::kFt}};
+inline const yaml_fields::Alts kEast = {{"east_m", 1.0}, {"east_ft", yaml_fields::kFt}};
+inline const yaml_fields::Alts kLength = {{"length_m", 1.0}, {"length_ft", yaml_fields::kFt}};
+
 std::string fmt(double x);
 bool valid_id(const std::string& s);
 /// The first present alternative (nullptr when none); no checks.

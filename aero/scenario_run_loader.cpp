@@ -17,7 +17,6 @@ using namespace yaml_fields;
 namespace {
 
 constexpr double kMaxSteps = 1e8;
-const Alts kAltitude = {{"altitude_m", 1.0}, {"altitude_ft", kFt}};
 const Alts kMinAirspeed = {{"min_airspeed_m_s", 1.0}, {"min_airspeed_kt", kKt}};
 const Alts kMaxSaturation = {{"max_saturation_s", 1.0}};
 
@@ -43,7 +42,6 @@ const Alts kWindSpeed = {{"speed_m_s", 1.0}, {"speed_kt", kKt}};
 const Alts kWindFrom = {{"from_rad", 1.0}, {"from_deg", kDeg}};
 const Alts kW20 = {{"W20_m_s", 1.0}, {"W20_kt", kKt}};
 const Alts kSigma = {{"sigma_m_s", 1.0}, {"sigma_ft_s", kFt}};
-const Alts kLength = {{"length_m", 1.0}, {"length_ft", kFt}};
 
 }  // namespace
 
@@ -164,7 +162,7 @@ SimulationSettings read_simulation(const Section& root) {
   out.dt_s = dt.si;
   out.substeps = static_cast<int>(s.integer("substeps", false, 1, 1, 1000000, "the Bullet substeps per step"));
   const std::string engine = s.choice("engine", {"bullet", "native", "linear"}, "bullet", "engine");
-  out.engine = engine == "bullet" ? EngineKind::Bullet : engine == "native" ? EngineKind::Native : EngineKind::Linear;
+  out.engine = engine_kind_from(engine);
   const std::string integ = s.choice("integrator", {"rk4", "dormand_prince", "abm"}, "rk4", "integrator");
   out.integrator = integ == "rk4"              ? IntegratorKind::Rk4
                    : integ == "dormand_prince" ? IntegratorKind::DormandPrince

@@ -10,19 +10,19 @@ namespace aero {
 
 namespace {
 
-std::string size_of(const Eigen::MatrixXd& M) { return std::to_string(M.rows()) + " x " + std::to_string(M.cols()); }
+std::string matrix_size(const Eigen::MatrixXd& M) { return std::to_string(M.rows()) + " x " + std::to_string(M.cols()); }
 
 // Validates (A, B, C, D) and returns D with the right size (zeros when empty).
 Eigen::MatrixXd checked_D(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& C,
                           const Eigen::MatrixXd& D, const char* who) {
   const Eigen::Index n = A.rows();
-  if (A.cols() != n) throw std::invalid_argument(std::string(who) + ": A must be square, got " + size_of(A));
-  if (B.rows() != n) throw std::invalid_argument(std::string(who) + ": B must have n = " + std::to_string(n) + " rows, got " + size_of(B));
-  if (C.cols() != n) throw std::invalid_argument(std::string(who) + ": C must have n = " + std::to_string(n) + " columns, got " + size_of(C));
+  if (A.cols() != n) throw std::invalid_argument(std::string(who) + ": A must be square, got " + matrix_size(A));
+  if (B.rows() != n) throw std::invalid_argument(std::string(who) + ": B must have n = " + std::to_string(n) + " rows, got " + matrix_size(B));
+  if (C.cols() != n) throw std::invalid_argument(std::string(who) + ": C must have n = " + std::to_string(n) + " columns, got " + matrix_size(C));
   Eigen::MatrixXd Dm = D.size() == 0 ? Eigen::MatrixXd::Zero(C.rows(), B.cols()) : D;
   if (Dm.rows() != C.rows() || Dm.cols() != B.cols())
     throw std::invalid_argument(std::string(who) + ": D must be p x m = " + std::to_string(C.rows()) + " x " +
-                                std::to_string(B.cols()) + " (or empty), got " + size_of(D));
+                                std::to_string(B.cols()) + " (or empty), got " + matrix_size(D));
   if (!A.allFinite() || !B.allFinite() || !C.allFinite() || !Dm.allFinite())
     throw std::invalid_argument(std::string(who) + ": A, B, C or D has NaN or infinite entries");
   return Dm;

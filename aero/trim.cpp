@@ -107,7 +107,7 @@ struct TrimFunctor {
 
 Bound surface_bound(const SurfaceLimits& s) { return {s.max_rad > s.min_rad, s.min_rad, s.max_rad}; }
 
-std::string fmt(double x) {
+std::string trim_number(double x) {
   std::ostringstream o;
   o.precision(4);
   o << x;
@@ -136,7 +136,7 @@ TrimResult trim(const Aircraft& aircraft, const AeroModel& model, const SixDofPa
                 const TrimRequest& request_in) {
   TrimRequest req = request_in;
   if (!(std::isfinite(req.V_m_s) && req.V_m_s > 0)) {
-    throw std::invalid_argument("trim: speed must be finite and > 0 m/s (got " + fmt(req.V_m_s) + ")");
+    throw std::invalid_argument("trim: speed must be finite and > 0 m/s (got " + trim_number(req.V_m_s) + ")");
   }
   if (!std::isfinite(req.altitude_m) || !std::isfinite(req.gamma_rad) || !std::isfinite(req.turn_rate_rad_s) ||
       !std::isfinite(req.bank_rad) || !std::isfinite(req.heading_rad)) {
@@ -144,7 +144,7 @@ TrimResult trim(const Aircraft& aircraft, const AeroModel& model, const SixDofPa
   }
   if (req.mode == TrimMode::Level) req.gamma_rad = 0.0;
   if (req.mode == TrimMode::Turn && req.turn_by_bank && std::abs(req.bank_rad) >= M_PI / 2 - 1e-3) {
-    throw std::invalid_argument("trim: a steady turn needs |bank| < 90 deg (got " + fmt(req.bank_rad * 180 / M_PI) +
+    throw std::invalid_argument("trim: a steady turn needs |bank| < 90 deg (got " + trim_number(req.bank_rad * 180 / M_PI) +
                                 " deg)");
   }
 
@@ -211,11 +211,11 @@ TrimResult trim(const Aircraft& aircraft, const AeroModel& model, const SixDofPa
     const double s = (z(i) - b.mid()) / b.half();
     if (std::abs(s) > 0.999) {
       res.binding_limits.push_back(std::string(kUnknownNames[i]) + " at " + (s > 0 ? "max " : "min ") +
-                                   fmt(s > 0 ? b.hi : b.lo) + (i == THRUST ? " N" : " rad"));
+                                   trim_number(s > 0 ? b.hi : b.lo) + (i == THRUST ? " N" : " rad"));
     }
   }
   if (res.converged) {
-    res.message = "trim converged: residual " + fmt(res.residual) + " after " + std::to_string(res.iterations) +
+    res.message = "trim converged: residual " + trim_number(res.residual) + " after " + std::to_string(res.iterations) +
                   " iterations";
   } else {
     std::string limits;
@@ -229,10 +229,10 @@ TrimResult trim(const Aircraft& aircraft, const AeroModel& model, const SixDofPa
         "the requested bank angle or turn rate"};
     Eigen::Index worst = 0;
     if (r.allFinite()) r.cwiseAbs().maxCoeff(&worst);
-    res.message = "trim infeasible at V = " + fmt(req.V_m_s) + " m/s, altitude " + fmt(req.altitude_m) +
-                  " m: best residual " + fmt(res.residual) + " after " + std::to_string(res.iterations) +
+    res.message = "trim infeasible at V = " + trim_number(req.V_m_s) + " m/s, altitude " + trim_number(req.altitude_m) +
+                  " m: best residual " + trim_number(res.residual) + " after " + std::to_string(res.iterations) +
                   " iterations; the condition furthest from holding: " + kConditions[worst] + " off by " +
-                  fmt(r(worst)) + "; " +
+                  trim_number(r(worst)) + "; " +
                   (limits.empty() ? std::string("no limit binds (the model has no equilibrium here)")
                                   : "binding limit: " + limits);
   }

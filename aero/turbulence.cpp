@@ -15,7 +15,7 @@ constexpr double kFt_m = 0.3048;
 constexpr double kKnot_m_s = 1852.0 / 3600.0;
 constexpr double kSqrt3 = 1.7320508075688772935;
 
-std::string number(double v) {
+std::string dryden_number(double v) {
   std::ostringstream s;
   s.precision(10);
   s << v;
@@ -70,7 +70,7 @@ double incomplete_gamma_tail(int n, double z) {
 }
 
 void check_a_h(double a_h) {
-  if (!(a_h >= 0.0) || !std::isfinite(a_h)) fail("a h = V dt / L = " + number(a_h) + " must be finite and >= 0");
+  if (!(a_h >= 0.0) || !std::isfinite(a_h)) fail("a h = V dt / L = " + dryden_number(a_h) + " must be finite and >= 0");
 }
 
 DrydenScales low_altitude(double h_ft, double W20_m_s) {
@@ -179,7 +179,7 @@ double mil_f_8785c_high_altitude_sigma_m_s(double altitude_m, Exceedance e) {
 
 DrydenScales mil_f_8785c_scales(double altitude_m, double W20_m_s, Exceedance e) {
   if (std::isnan(altitude_m)) fail("altitude_m is NaN");
-  if (!(W20_m_s >= 0.0) || !std::isfinite(W20_m_s)) fail("W20_m_s = " + number(W20_m_s) + " must be finite and >= 0");
+  if (!(W20_m_s >= 0.0) || !std::isfinite(W20_m_s)) fail("W20_m_s = " + dryden_number(W20_m_s) + " must be finite and >= 0");
   check_exceedance(e);
   const double h_ft = std::max(altitude_m / kFt_m, 10.0);
   if (h_ft <= 1000.0) return low_altitude(h_ft, W20_m_s);
@@ -220,10 +220,10 @@ void validate_dryden_params(const DrydenParams& p) {
   if (p.source == DrydenScaleSource::Fixed) {
     const DrydenScales& s = p.fixed;
     auto sigma = [](double v, const char* name) {
-      if (!(v >= 0.0) || !std::isfinite(v)) fail(std::string(name) + " = " + number(v) + " must be finite and >= 0");
+      if (!(v >= 0.0) || !std::isfinite(v)) fail(std::string(name) + " = " + dryden_number(v) + " must be finite and >= 0");
     };
     auto length = [](double v, const char* name) {
-      if (!(v > 0.0) || !std::isfinite(v)) fail(std::string(name) + " = " + number(v) + " must be finite and > 0");
+      if (!(v > 0.0) || !std::isfinite(v)) fail(std::string(name) + " = " + dryden_number(v) + " must be finite and > 0");
     };
     sigma(s.sigma_u_m_s, "sigma_u_m_s");
     sigma(s.sigma_v_m_s, "sigma_v_m_s");
@@ -233,7 +233,7 @@ void validate_dryden_params(const DrydenParams& p) {
     length(s.L_w_m, "L_w_m");
   } else if (p.source == DrydenScaleSource::MilF8785c) {
     if (!(p.W20_m_s >= 0.0) || !std::isfinite(p.W20_m_s))
-      fail("W20_m_s = " + number(p.W20_m_s) + " must be finite and >= 0");
+      fail("W20_m_s = " + dryden_number(p.W20_m_s) + " must be finite and >= 0");
     check_exceedance(p.exceedance);
   } else {
     fail("unknown scale source");
@@ -265,16 +265,16 @@ DrydenScales DrydenTurbulence::scales_at(double altitude_m) const {
 }
 
 Eigen::Vector3d DrydenTurbulence::gust_B_m_s(double altitude_m) const {
-  if (!std::isfinite(altitude_m)) fail("altitude_m = " + number(altitude_m) + " is not finite");
+  if (!std::isfinite(altitude_m)) fail("altitude_m = " + dryden_number(altitude_m) + " is not finite");
   const DrydenScales s = scales_at(altitude_m);
   const Eigen::RowVector2d C = dryden_transverse_output();
   return {s.sigma_u_m_s * x_u_, s.sigma_v_m_s * C.dot(x_v_), s.sigma_w_m_s * C.dot(x_w_)};
 }
 
 Eigen::Vector3d DrydenTurbulence::step(double dt_s, double V_m_s, double altitude_m) {
-  if (!(dt_s >= 0.0) || !std::isfinite(dt_s)) fail("dt_s = " + number(dt_s) + " must be finite and >= 0");
-  if (!(V_m_s >= 0.0) || !std::isfinite(V_m_s)) fail("V_m_s = " + number(V_m_s) + " must be finite and >= 0");
-  if (!std::isfinite(altitude_m)) fail("altitude_m = " + number(altitude_m) + " is not finite");
+  if (!(dt_s >= 0.0) || !std::isfinite(dt_s)) fail("dt_s = " + dryden_number(dt_s) + " must be finite and >= 0");
+  if (!(V_m_s >= 0.0) || !std::isfinite(V_m_s)) fail("V_m_s = " + dryden_number(V_m_s) + " must be finite and >= 0");
+  if (!std::isfinite(altitude_m)) fail("altitude_m = " + dryden_number(altitude_m) + " is not finite");
   if (dt_s == 0.0) return gust_B_m_s(altitude_m);
   const DrydenScales s = scales_at(altitude_m);
   const double a_u = V_m_s / s.L_u_m, a_v = V_m_s / s.L_v_m, a_w = V_m_s / s.L_w_m;

@@ -10,7 +10,7 @@
 namespace control {
 namespace {
 
-[[noreturn]] void fail(const char* who, const std::string& what) {
+[[noreturn]] void simulate_fail(const char* who, const std::string& what) {
   throw std::invalid_argument(std::string(who) + ": " + what);
 }
 
@@ -18,7 +18,7 @@ namespace {
 double uniform_step(const Eigen::VectorXd& t_s) {
   const Eigen::Index N = t_s.size();
   const double dt = (t_s(N - 1) - t_s(0)) / static_cast<double>(N - 1);
-  if (!(dt > 0.0)) fail("lsim", "time grid must be strictly increasing");
+  if (!(dt > 0.0)) simulate_fail("lsim", "time grid must be strictly increasing");
   for (Eigen::Index k = 0; k + 1 < N; ++k) {
     const double step = t_s(k + 1) - t_s(k);
     if (std::abs(step - dt) > 1e-6 * dt) {
@@ -26,7 +26,7 @@ double uniform_step(const Eigen::VectorXd& t_s) {
       s.precision(17);
       s << "time grid is not uniform: t_s(" << k + 1 << ") - t_s(" << k << ") = " << step
         << " but the mean step is " << dt;
-      fail("lsim", s.str());
+      simulate_fail("lsim", s.str());
     }
   }
   return dt;
@@ -34,7 +34,7 @@ double uniform_step(const Eigen::VectorXd& t_s) {
 
 Eigen::Index checked_input(const StateSpace& sys, Eigen::Index input, const char* who) {
   if (input < 0 || input >= sys.num_inputs())
-    fail(who, "input index " + std::to_string(input) + " is outside [0, " + std::to_string(sys.num_inputs()) +
+    simulate_fail(who, "input index " + std::to_string(input) + " is outside [0, " + std::to_string(sys.num_inputs()) +
                   ")");
   return input;
 }
@@ -43,7 +43,7 @@ SimulationResult free_or_forced(const StateSpace& sys, Eigen::Index input, doubl
                                 double dt_s, bool impulse, const char* who) {
   validate(sys);
   checked_input(sys, input, who);
-  if (!std::isfinite(amplitude)) fail(who, "amplitude is not finite");
+  if (!std::isfinite(amplitude)) simulate_fail(who, "amplitude is not finite");
   const Eigen::VectorXd t = uniform_time_grid(t_end_s, dt_s);
   Eigen::MatrixXd u = Eigen::MatrixXd::Zero(t.size(), sys.num_inputs());
   Eigen::VectorXd x0 = Eigen::VectorXd::Zero(sys.num_states());
@@ -57,13 +57,13 @@ SimulationResult free_or_forced(const StateSpace& sys, Eigen::Index input, doubl
 }  // namespace
 
 Eigen::VectorXd uniform_time_grid(double t_end_s, double dt_s) {
-  if (!std::isfinite(dt_s) || dt_s <= 0.0) fail("uniform_time_grid", "dt_s must be finite and > 0");
-  if (!std::isfinite(t_end_s) || t_end_s < 0.0) fail("uniform_time_grid", "t_end_s must be finite and >= 0");
+  if (!std::isfinite(dt_s) || dt_s <= 0.0) simulate_fail("uniform_time_grid", "dt_s must be finite and > 0");
+  if (!std::isfinite(t_end_s) || t_end_s < 0.0) simulate_fail("uniform_time_grid", "t_end_s must be finite and >= 0");
   const double K = std::floor(t_end_s / dt_s + 1e-9);
   if (K + 1.0 > 1e8) {
     std::ostringstream s;
     s << "t_end_s / dt_s = " << t_end_s / dt_s << " gives more than 1e8 samples";
-    fail("uniform_time_grid", s.str());
+    simulate_fail("uniform_time_grid", s.str());
   }
   const Eigen::Index N = static_cast<Eigen::Index>(K) + 1;
   Eigen::VectorXd t(N);
@@ -75,16 +75,16 @@ SimulationResult lsim(const StateSpace& sys, const Eigen::MatrixXd& u, const Eig
                       const Eigen::VectorXd& x0, InputHold hold) {
   validate(sys);
   const Eigen::Index n = sys.num_states(), m = sys.num_inputs(), N = t_s.size();
-  if (N < 1) fail("lsim", "the time grid is empty");
+  if (N < 1) simulate_fail("lsim", "the time grid is empty");
   if (u.rows() != N || u.cols() != m)
-    fail("lsim", "u is " + std::to_string(u.rows()) + "x" + std::to_string(u.cols()) + " but must be " +
+    simulate_fail("lsim", "u is " + std::to_string(u.rows()) + "x" + std::to_string(u.cols()) + " but must be " +
                      std::to_string(N) + "x" + std::to_string(m) + " (samples x inputs)");
   if (x0.size() != 0 && x0.size() != n)
-    fail("lsim", "x0 has " + std::to_string(x0.size()) + " entries but the model has " + std::to_string(n) +
+    simulate_fail("lsim", "x0 has " + std::to_string(x0.size()) + " entries but the model has " + std::to_string(n) +
                      " states");
-  if (!t_s.allFinite()) fail("lsim", "t_s has a non-finite entry");
-  if (!u.allFinite()) fail("lsim", "u has a non-finite entry");
-  if (!x0.allFinite()) fail("lsim", "x0 has a non-finite entry");
+  if (!t_s.allFinite()) simulate_fail("lsim", "t_s has a non-finite entry");
+  if (!u.allFinite()) simulate_fail("lsim", "u has a non-finite entry");
+  if (!x0.allFinite()) simulate_fail("lsim", "x0 has a non-finite entry");
 
   SimulationResult r;
   r.t_s = t_s;

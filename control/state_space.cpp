@@ -11,7 +11,7 @@
 namespace control {
 namespace {
 
-std::string size_of(const Eigen::MatrixXd& M) {
+std::string state_space_size(const Eigen::MatrixXd& M) {
   return std::to_string(M.rows()) + "x" + std::to_string(M.cols());
 }
 
@@ -27,7 +27,7 @@ void check_finite(const Eigen::MatrixXd& M, const char* name) {
       }
 }
 
-std::string joined(const std::vector<std::string>& names) {
+std::string joined_names(const std::vector<std::string>& names) {
   std::string s;
   for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
   return s.empty() ? "(none)" : s;
@@ -42,7 +42,7 @@ void check_names(const std::vector<std::string>& names, Eigen::Index expected, c
   for (std::size_t k = 0; k < names.size(); ++k) {
     if (names[k].empty()) fail(std::string(what) + "[" + std::to_string(k) + "] is empty");
     if (!seen.insert(names[k]).second)
-      fail(std::string(what) + " lists '" + names[k] + "' twice: " + joined(names));
+      fail(std::string(what) + " lists '" + names[k] + "' twice: " + joined_names(names));
   }
 }
 
@@ -56,7 +56,7 @@ Eigen::Index find_name(const std::vector<std::string>& names, const std::string&
   const auto it = std::find(names.begin(), names.end(), name);
   if (it == names.end())
     throw std::invalid_argument(std::string("StateSpace: unknown ") + kind + " '" + name + "'; valid " +
-                                kind + "s: " + joined(names));
+                                kind + "s: " + joined_names(names));
   return static_cast<Eigen::Index>(it - names.begin());
 }
 
@@ -81,18 +81,18 @@ bool outputs_are_states(const StateSpace& sys) {
 
 void validate(const StateSpace& sys) {
   const Eigen::Index n = sys.A.rows();
-  if (sys.A.rows() != sys.A.cols()) fail("A is " + size_of(sys.A) + " but must be square");
+  if (sys.A.rows() != sys.A.cols()) fail("A is " + state_space_size(sys.A) + " but must be square");
   if (n == 0) fail("A is 0x0; a model needs at least one state");
   const Eigen::Index m = sys.B.cols();
   if (sys.B.rows() != n)
-    fail("B is " + size_of(sys.B) + " but A is " + size_of(sys.A) + ", so B must have " +
+    fail("B is " + state_space_size(sys.B) + " but A is " + state_space_size(sys.A) + ", so B must have " +
          std::to_string(n) + " rows");
   const Eigen::Index p = sys.C.rows();
   if (sys.C.cols() != n)
-    fail("C is " + size_of(sys.C) + " but A is " + size_of(sys.A) + ", so C must have " +
+    fail("C is " + state_space_size(sys.C) + " but A is " + state_space_size(sys.A) + ", so C must have " +
          std::to_string(n) + " columns");
   if (sys.D.rows() != p || sys.D.cols() != m)
-    fail("D is " + size_of(sys.D) + " but C is " + size_of(sys.C) + " and B is " + size_of(sys.B) +
+    fail("D is " + state_space_size(sys.D) + " but C is " + state_space_size(sys.C) + " and B is " + state_space_size(sys.B) +
          ", so D must be " + std::to_string(p) + "x" + std::to_string(m));
   check_finite(sys.A, "A");
   check_finite(sys.B, "B");

@@ -99,8 +99,9 @@ Command add_lqr_command(CLI::App& app) {
   sub->add_flag("--json", o->json, "print JSON instead of tables");
   return [o](std::ostream& out) {
     const LqrSystem s = load_lqr_system(o->system);
-    const std::optional<double> dt = o->discrete ? o->dt_s : std::nullopt;
-    const control::LqrResult r = solve(s, dt);
+    // --discrete needs --dt (CLI11 checks both ways), so dt_s is set when discrete.
+    const double dt_s = o->discrete ? o->dt_s.value_or(0.0) : 0.0;
+    const control::LqrResult r = solve(s, o->discrete ? o->dt_s : std::nullopt);
     if (o->json) {
       out << nlohmann::json{{"K", matrix_json(r.K)},
                             {"S", matrix_json(r.S)},
@@ -108,14 +109,14 @@ Command add_lqr_command(CLI::App& app) {
                             {"states", s.states},
                             {"inputs", s.inputs},
                             {"relative_residual", r.relative_residual},
-                            {"dt_s", dt ? nlohmann::json(*dt) : nlohmann::json()}}
+                            {"dt_s", o->discrete ? nlohmann::json(dt_s) : nlohmann::json()}}
                  .dump(2)
           << "\n";
       return;
     }
     out << "LQR of " << o->system << ": " << s.description << "\n";
-    if (dt) {
-      out << "discrete: zero-order hold at dt = " << *dt << " s, u_k = -K x_k, J = sum x'Qx + u'Ru"
+    if (o->discrete) {
+      out << "discrete: zero-order hold at dt = " << dt_s << " s, u_k = -K x_k, J = sum x'Qx + u'Ru"
           << (s.has_cross_weight ? " + 2x'Nu" : "") << "\n\n";
     } else {
       out << "continuous: u = -K x, J = int x'Qx + u'Ru" << (s.has_cross_weight ? " + 2x'Nu" : "") << " dt\n\n";
@@ -124,12 +125,12 @@ Command add_lqr_command(CLI::App& app) {
     print_matrix(out, r.K, s.inputs, s.states);
     out << "\nS (" << r.S.rows() << "x" << r.S.cols() << "), cost-to-go x'Sx:\n";
     print_matrix(out, r.S, s.states, s.states);
-    out << "\nclosed-loop poles (" << (dt ? "z-plane" : "s-plane, 1/s") << "):\n";
+    out << "\nclosed-loop poles (" << (o->discrete ? "z-plane" : "s-plane, 1/s") << "):\n";
     for (Eigen::Index i = 0; i < r.closed_loop_poles.size(); ++i) {
       const auto p = r.closed_loop_poles(i);
       out << "  " << std::setprecision(6) << p.real();
       if (p.imag() != 0.0) out << (p.imag() < 0 ? " - " : " + ") << std::abs(p.imag()) << "i";
-      if (dt) out << "   |z| = " << std::abs(p);
+      if (o->discrete) out << "   |z| = " << std::abs(p);
       out << "\n";
     }
     out << "\nrelative residual of the Riccati equation: " << std::setprecision(3) << r.relative_residual << "\n";

@@ -19,12 +19,6 @@
 namespace tools {
 namespace {
 
-aero::EngineKind parse_engine(const std::string& e) {
-  if (e == "bullet") return aero::EngineKind::Bullet;
-  if (e == "native") return aero::EngineKind::Native;
-  return aero::EngineKind::Linear;
-}
-
 // RUN.csv for one body; RUN.<name>.csv for each of several.
 std::string path_for(const std::string& out, const std::string& name, size_t n_bodies) {
   if (n_bodies == 1) return out;
@@ -67,7 +61,7 @@ Command add_simulate_command(CLI::App& app) {
     check_outputs_spare_inputs(outputs, inputs);
     if (o->video.empty() && !o->video_aircraft.empty()) throw std::runtime_error("--video-aircraft needs --video");
     plugin::RunOverrides ov;
-    if (!o->engine.empty()) ov.engine = parse_engine(o->engine);
+    if (!o->engine.empty()) ov.engine = aero::engine_kind_from(o->engine);
     if (o->integrator == "rk4") ov.integrator = aero::IntegratorKind::Rk4;
     if (o->integrator == "dormand_prince") ov.integrator = aero::IntegratorKind::DormandPrince;
     if (o->integrator == "abm") ov.integrator = aero::IntegratorKind::AdamsBashforthMoulton;

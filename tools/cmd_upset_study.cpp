@@ -67,12 +67,6 @@ std::vector<Candidate> parse_candidates(const std::string& text, const aero::Sce
   return out;
 }
 
-aero::EngineKind parse_engine(const std::string& e) {
-  if (e == "bullet") return aero::EngineKind::Bullet;
-  if (e == "native") return aero::EngineKind::Native;
-  return aero::EngineKind::Linear;
-}
-
 nlohmann::json number_or_null(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
 
 std::string fixed(double x, int digits) {
@@ -148,7 +142,7 @@ Command add_upset_study_command(CLI::App& app) {
     const auto& coeff = base.aircraft[0].aircraft.coefficients;
     c.alpha_max_rad = o->alpha_max_deg ? *o->alpha_max_deg * kDeg : coeff ? coeff->alpha_max_rad : 0.35;
     plugin::RunOverrides ov;
-    if (!o->engine.empty()) ov.engine = parse_engine(o->engine);
+    if (!o->engine.empty()) ov.engine = aero::engine_kind_from(o->engine);
     ov.duration_s = o->duration;
     ov.dt_s = o->dt;
 

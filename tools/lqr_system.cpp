@@ -35,7 +35,7 @@ namespace {
 
 namespace yf = aero::yaml_fields;
 
-std::string fmt(double x) {
+std::string lqr_number(double x) {
   std::ostringstream s;
   s.precision(6);
   s << x;
@@ -136,7 +136,7 @@ void check_symmetric(const Reader& r, const MatrixRead& m, const std::string& na
   const double scale = std::max(1.0, m.M.cwiseAbs().maxCoeff());
   const double asym = (m.M - m.M.transpose()).cwiseAbs().maxCoeff();
   if (asym > 1e-10 * scale) {
-    r.fail(m.mark, m.ref.field, name + " must be symmetric, but max |" + name + " - " + name + "^T| = " + fmt(asym),
+    r.fail(m.mark, m.ref.field, name + " must be symmetric, but max |" + name + " - " + name + "^T| = " + lqr_number(asym),
            "make entry (i, j) equal to entry (j, i)");
   }
 }
@@ -146,7 +146,7 @@ void check_psd(const Reader& r, const MatrixRead& m, const std::string& name) {
   const Eigen::VectorXd ev = sym_eigenvalues(m.M);
   if (ev.minCoeff() < -1e-10 * std::max(1.0, ev.cwiseAbs().maxCoeff())) {
     r.fail(m.mark, m.ref.field,
-           name + " must be positive semidefinite, but its smallest eigenvalue is " + fmt(ev.minCoeff()),
+           name + " must be positive semidefinite, but its smallest eigenvalue is " + lqr_number(ev.minCoeff()),
            "use weights >= 0 (a state weight matrix has no negative eigenvalue)");
   }
 }
@@ -167,8 +167,8 @@ void check_pd(const Reader& r, const MatrixRead& m, const std::vector<std::strin
   const double lmax = ev.cwiseAbs().maxCoeff();
   if (!(ev.minCoeff() > 1e-12 * lmax) || lmax == 0.0) {
     r.fail(m.mark, m.ref.field,
-           "R must be positive definite, but its smallest eigenvalue is " + fmt(ev.minCoeff()) + " (largest " +
-               fmt(lmax) + ")",
+           "R must be positive definite, but its smallest eigenvalue is " + lqr_number(ev.minCoeff()) + " (largest " +
+               lqr_number(lmax) + ")",
            "weigh every input with a weight > 0 (R symmetric with positive eigenvalues)");
   }
 }
@@ -302,8 +302,8 @@ void read_aircraft_form(const Section& root, const std::filesystem::path& base_d
   out.B = m.B;
   out.states = m.states;
   out.inputs = m.inputs;
-  out.description = ac.name + ", " + subsystem + " model at V = " + fmt(request.V_m_s) + " m/s, h = " +
-                    fmt(request.altitude_m) + " m";
+  out.description = ac.name + ", " + subsystem + " model at V = " + lqr_number(request.V_m_s) + " m/s, h = " +
+                    lqr_number(request.altitude_m) + " m";
 }
 
 void read_matrix_form(const Section& root, LqrSystem& out) {
@@ -384,7 +384,7 @@ LqrSystem read_system(const Reader& r, const YAML::Node& doc, const std::filesys
     const Eigen::VectorXd ev = sym_eigenvalues(Qn);
     if (ev.minCoeff() < -1e-10 * std::max(1.0, ev.cwiseAbs().maxCoeff())) {
       r.fail(N.mark, "N",
-             "the cost is not >= 0: Q - N R^-1 N^T has the eigenvalue " + fmt(ev.minCoeff()) +
+             "the cost is not >= 0: Q - N R^-1 N^T has the eigenvalue " + lqr_number(ev.minCoeff()) +
                  " ([[Q, N], [N^T, R]] must be positive semidefinite)",
              "reduce the cross weight N or increase Q, R");
     }

@@ -17,7 +17,7 @@
 namespace tools {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
+constexpr double kStudyDeg = M_PI / 180.0;
 constexpr std::size_t kMaxCases = 10000;
 const char* const kFields[] = {"phi_deg", "theta_deg", "psi_deg", "p_deg_s", "q_deg_s", "r_deg_s"};
 
@@ -58,7 +58,7 @@ std::vector<double> range(const std::string& field, const std::string& text) {
   if (std::abs(v.back() - stop) <= 1e-9 * step) v.back() = stop;
   // The scenario loader's bounds on a perturbation (aero/scenario_perturbation_loader.cpp).
   const bool angle = field.size() > 4 && field.compare(field.size() - 4, 4, "_deg") == 0;
-  const double limit_deg = field == "theta_deg" ? 90.0 - 1e-3 / kDeg : angle ? 180.0 : 10.0 / kDeg;
+  const double limit_deg = field == "theta_deg" ? 90.0 - 1e-3 / kStudyDeg : angle ? 180.0 : 10.0 / kStudyDeg;
   for (double x : v) {
     if (!(std::abs(x) < limit_deg)) {
       throw std::invalid_argument("--grid: " + field + " value " + std::to_string(x) + " is outside |" + field +
@@ -116,7 +116,7 @@ std::vector<aero::AircraftInitial::Perturbation> grid_cases(const std::vector<Gr
     for (const auto& c : cases) {
       for (double x : a.values) {
         aero::AircraftInitial::Perturbation p = c;
-        const double si = x * kDeg;
+        const double si = x * kStudyDeg;
         if (a.field == "phi_deg") p.phi_rad = si;
         else if (a.field == "theta_deg") p.theta_rad = si;
         else if (a.field == "psi_deg") p.psi_rad = si;

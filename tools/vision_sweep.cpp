@@ -16,7 +16,7 @@
 namespace tools {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
+constexpr double kSweepDeg = M_PI / 180.0;
 
 Eigen::Vector3d angles(const aero::RigidBodyState& s) {
   const aero::EulerAngles e = aero::euler_from_quaternion(s.q_NB);
@@ -40,7 +40,7 @@ Eigen::Vector3d truth_at(const control::FlightLog& log, double t) {
   return xa + w * angle_diff(angles(b.state), xa);
 }
 
-std::string fixed(double x, int digits) {
+std::string sweep_fixed(double x, int digits) {
   std::ostringstream s;
   s << std::fixed << std::setprecision(digits) << x;
   return s.str();
@@ -229,9 +229,9 @@ std::string sweep_csv(const std::vector<SweepRow>& rows) {
     o << r.camera.rate_hz << ',' << r.camera.latency_s << ",\"" << status << "\"," << (r.stable ? 1 : 0) << ','
       << r.frames << ',' << r.valid_fraction << ',' << r.heading_fraction;
     for (const Eigen::Vector3d* v : {&r.est_rms_rad, &r.seen_rms_rad, &r.twin_rms_rad, &r.twin_max_rad}) {
-      for (int i = 0; i < 3; ++i) o << ',' << (*v)(i) / kDeg;
+      for (int i = 0; i < 3; ++i) o << ',' << (*v)(i) / kSweepDeg;
     }
-    o << ',' << r.late_rate_rad_s / kDeg << '\n';
+    o << ',' << r.late_rate_rad_s / kSweepDeg << '\n';
   }
   return o.str();
 }
@@ -241,10 +241,10 @@ std::string sweep_markdown(const std::vector<SweepRow>& rows) {
   o << "| camera | seen roll / pitch / heading error, RMS | roll / pitch vs truth-fed twin, RMS | max pitch "
        "difference to the twin | closed loop |\n|---|---|---|---|---|\n";
   for (const SweepRow& r : rows) {
-    o << "| " << fixed(r.camera.rate_hz, 0) << " Hz, " << fixed(r.camera.latency_s * 1000.0, 0) << " ms | "
-      << fixed(r.seen_rms_rad.x() / kDeg, 3) << "° / " << fixed(r.seen_rms_rad.y() / kDeg, 3) << "° / "
-      << fixed(r.seen_rms_rad.z() / kDeg, 3) << "° | " << fixed(r.twin_rms_rad.x() / kDeg, 3) << "° / "
-      << fixed(r.twin_rms_rad.y() / kDeg, 3) << "° | " << fixed(r.twin_max_rad.y() / kDeg, 3) << "° | "
+    o << "| " << sweep_fixed(r.camera.rate_hz, 0) << " Hz, " << sweep_fixed(r.camera.latency_s * 1000.0, 0) << " ms | "
+      << sweep_fixed(r.seen_rms_rad.x() / kSweepDeg, 3) << "° / " << sweep_fixed(r.seen_rms_rad.y() / kSweepDeg, 3) << "° / "
+      << sweep_fixed(r.seen_rms_rad.z() / kSweepDeg, 3) << "° | " << sweep_fixed(r.twin_rms_rad.x() / kSweepDeg, 3) << "° / "
+      << sweep_fixed(r.twin_rms_rad.y() / kSweepDeg, 3) << "° | " << sweep_fixed(r.twin_max_rad.y() / kSweepDeg, 3) << "° | "
       << (r.stable ? "stable" : (r.status == "ok" ? "not stable" : "stopped")) << " |\n";
   }
   return o.str();

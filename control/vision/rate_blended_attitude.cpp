@@ -10,7 +10,7 @@
 namespace vision {
 namespace {
 
-double wrap_pi(double a) {
+double wrap_to_pi(double a) {
   a = std::remainder(a, 2.0 * M_PI);  // [-pi, pi]
   return a <= -M_PI ? a + 2.0 * M_PI : a;
 }
@@ -81,18 +81,18 @@ Eigen::Vector3d RateBlendedAttitude::update(double t_s, const Eigen::Vector3d& w
     ramp_start_s_ = t_s;
     const Eigen::Vector3d z(latest.phi_rad, latest.theta_rad, latest.psi_rad);
     if (latest.attitude_valid) {
-      b_to_.x() += gain_ * wrap_pi(z.x() - I_k.x() - b_to_.x());
+      b_to_.x() += gain_ * wrap_to_pi(z.x() - I_k.x() - b_to_.x());
       b_to_.y() += gain_ * (z.y() - I_k.y() - b_to_.y());
       ++n_attitude_;
     }
     if (heading_from_camera_ && latest.heading_valid) {
-      b_to_.z() += gain_ * wrap_pi(z.z() - I_k.z() - b_to_.z());
+      b_to_.z() += gain_ * wrap_to_pi(z.z() - I_k.z() - b_to_.z());
       ++n_heading_;
     }
   }
   out_ = integral_ + offset_at(t_s);
-  out_.x() = wrap_pi(out_.x());
-  out_.z() = heading_from_camera_ ? wrap_pi(out_.z()) : truth_rad.z();
+  out_.x() = wrap_to_pi(out_.x());
+  out_.z() = heading_from_camera_ ? wrap_to_pi(out_.z()) : truth_rad.z();
   return out_;
 }
 

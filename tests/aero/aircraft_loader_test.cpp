@@ -2,6 +2,7 @@
 // right conversions and derivatives, and bad files fail with messages that
 // name the file, the line, the field and the reason.
 #include "aero/aircraft_loader.h"
+#include "tests/test_constants.h"
 
 #include <gtest/gtest.h>
 
@@ -27,7 +28,6 @@ using D = DimensionalDerivatives;
 
 std::string source_path(const std::string& rel) { return std::string(AEROBULLET_SOURCE_DIR) + "/" + rel; }
 
-constexpr double kDeg = M_PI / 180.0;
 
 // ---- shipped files ------------------------------------------------------------------------------
 
@@ -200,7 +200,7 @@ std::string temp_file(const std::string& name, const std::string& text) {
   return p.string();
 }
 
-struct BadCase {
+struct AircraftBadCase {
   std::string name;
   std::string text;
   int line;            ///< expected 1-based line (0: none)
@@ -208,7 +208,7 @@ struct BadCase {
   std::string reason;  ///< substring of the reason
 };
 
-std::vector<BadCase> bad_cases() {
+std::vector<AircraftBadCase> aircraft_bad_cases() {
   return {
       {"negative_mass", with({{3, "  mass_kg: -3"}}), 3, "mass.mass_kg", "must be > 0 (got -3)"},
       {"zero_mass", with({{3, "  mass_kg: 0"}}), 3, "mass.mass_kg", "must be > 0 (got 0)"},
@@ -271,7 +271,7 @@ TEST(AircraftLoader, BaseOfTheBadCasesIsValid) {
 }
 
 TEST(AircraftLoader, BadInputsNameFileLineFieldAndReason) {
-  const auto cases = bad_cases();
+  const auto cases = aircraft_bad_cases();
   ASSERT_GE(cases.size(), 25u);
   for (const auto& c : cases) {
     SCOPED_TRACE(c.name);

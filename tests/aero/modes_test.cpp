@@ -17,23 +17,14 @@
 #include <numbers>
 #include <numeric>
 
+#include "tests/aero/faddeev_leverrier.h"
 #include "tests/aero/thesis_f4c_example.h"
 
 namespace {
 
 using aero::Mode;
 
-Eigen::VectorXd faddeev_leverrier(const Eigen::MatrixXd& A) {
-  const Eigen::Index n = A.rows();
-  Eigen::VectorXd c(n + 1);
-  c(0) = 1.0;
-  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(n, n);
-  for (Eigen::Index k = 1; k <= n; ++k) {
-    M = A * M + c(k - 1) * Eigen::MatrixXd::Identity(n, n);
-    c(k) = -(A * M).trace() / static_cast<double>(k);
-  }
-  return c;
-}
+using test_support::faddeev_leverrier;
 
 const Mode& get(const std::vector<Mode>& modes, const char* name) {
   const Mode* m = aero::find_mode(modes, name);

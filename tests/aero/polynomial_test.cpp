@@ -12,6 +12,7 @@
 #include <random>
 #include <vector>
 
+#include "tests/aero/faddeev_leverrier.h"
 #include "tests/aero/thesis_f4c_example.h"
 
 namespace {
@@ -19,20 +20,7 @@ namespace {
 using aero::Polynomial;
 using cd = std::complex<double>;
 
-// Faddeev-LeVerrier: M_0 = 0, c_0 = 1; M_k = A M_{k-1} + c_{k-1} I,
-// c_k = -tr(A M_k) / k.  Exact algebra, independent of the Schur route (and
-// numerically fine for the small, well-scaled matrices used here).
-Eigen::VectorXd faddeev_leverrier(const Eigen::MatrixXd& A) {
-  const Eigen::Index n = A.rows();
-  Eigen::VectorXd c(n + 1);
-  c(0) = 1.0;
-  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(n, n);
-  for (Eigen::Index k = 1; k <= n; ++k) {
-    M = A * M + c(k - 1) * Eigen::MatrixXd::Identity(n, n);
-    c(k) = -(A * M).trace() / static_cast<double>(k);
-  }
-  return c;
-}
+using test_support::faddeev_leverrier;
 
 std::vector<cd> sorted(const Eigen::VectorXcd& v) {
   std::vector<cd> s(v.data(), v.data() + v.size());

@@ -14,11 +14,11 @@ namespace {
 
 using namespace scenario_test;
 
-const std::string kHead = "aircraft:\n  - name: f4c\n    file: @AC\n";  // lines 1-3
-const std::string kTail = "simulation: {duration_s: 10, dt_s: 0.01}\n";
+const std::string kCameraHead = "aircraft:\n  - name: f4c\n    file: @AC\n";  // lines 1-3
+const std::string kCameraTail = "simulation: {duration_s: 10, dt_s: 0.01}\n";
 
 TEST(ScenarioCamera, FieldsLoadWithUnitsAndDefaults) {
-  const Scenario s = load_text(kHead +
+  const Scenario s = load_text(kCameraHead +
                                "    controllers:\n"
                                "      - {type: pitch_attitude, gain: -0.1}\n"
                                "      - {type: roll_damper, gain: -0.2}\n"
@@ -91,18 +91,18 @@ TEST(ScenarioCamera, FieldsLoadWithUnitsAndDefaults) {
 }
 
 TEST(ScenarioCamera, AbsentSectionsMeanNoCameraAndDefaults) {
-  const Scenario s = load_text(kHead + kTail);
+  const Scenario s = load_text(kCameraHead + kCameraTail);
   EXPECT_FALSE(s.aircraft[0].camera.present);
   EXPECT_FALSE(s.aircraft[0].vision.present);
   EXPECT_FALSE(s.scene.present);
   EXPECT_TRUE(s.scene.markers.empty());
-  const Scenario e = load_text(kHead + "    camera: {fx_px: 500, fy_px: 510, cx_px: 319, cy_px: 241}\n" + kTail);
+  const Scenario e = load_text(kCameraHead + "    camera: {fx_px: 500, fy_px: 510, cx_px: 319, cy_px: 241}\n" + kCameraTail);
   EXPECT_TRUE(e.aircraft[0].camera.explicit_intrinsics);
   EXPECT_DOUBLE_EQ(e.aircraft[0].camera.fy_px, 510.0);
   EXPECT_EQ(e.aircraft[0].camera.width_px, 640);  // default resolution
   EXPECT_DOUBLE_EQ(e.aircraft[0].camera.rate_hz, 30.0);
   EXPECT_DOUBLE_EQ(e.aircraft[0].camera.latency_s, 0.05);
-  const Scenario h = load_text(kHead + "    camera: {}\n    vision: {}\n" + kTail);
+  const Scenario h = load_text(kCameraHead + "    camera: {}\n    vision: {}\n" + kCameraTail);
   EXPECT_EQ(h.aircraft[0].vision.between_frames, VisionBetweenFrames::Hold);  // documented default
   EXPECT_DOUBLE_EQ(h.aircraft[0].vision.correction_time_s, 0.5);
 }
@@ -110,43 +110,43 @@ TEST(ScenarioCamera, AbsentSectionsMeanNoCameraAndDefaults) {
 TEST(ScenarioCamera, BadFieldsNameFileLineFieldAndReason) {
   const std::string cam = "    camera:\n";
   expect_load_errors({
-      {"hfov out of range", kHead + cam + "      hfov_deg: 190   #<-\n" + kTail, "aircraft[0].camera.hfov_deg",
+      {"hfov out of range", kCameraHead + cam + "      hfov_deg: 190   #<-\n" + kCameraTail, "aircraft[0].camera.hfov_deg",
        "strictly between 0 and 180"},
-      {"unknown camera key", kHead + cam + "      hfov_degs: 60   #<-\n" + kTail, "aircraft[0].camera.hfov_degs",
+      {"unknown camera key", kCameraHead + cam + "      hfov_degs: 60   #<-\n" + kCameraTail, "aircraft[0].camera.hfov_degs",
        "unknown", "hfov_deg"},
-      {"resolution not 2", kHead + cam + "      resolution: [640]   #<-\n" + kTail, "aircraft[0].camera.resolution",
+      {"resolution not 2", kCameraHead + cam + "      resolution: [640]   #<-\n" + kCameraTail, "aircraft[0].camera.resolution",
        "must have 2 entries"},
-      {"resolution fractional", kHead + cam + "      resolution: [640, 480.5]   #<-\n" + kTail,
+      {"resolution fractional", kCameraHead + cam + "      resolution: [640, 480.5]   #<-\n" + kCameraTail,
        "aircraft[0].camera.resolution[1]", "whole number"},
-      {"hfov and fx", kHead + cam + "      hfov_deg: 60\n      fx_px: 500   #<-\n" + kTail, "aircraft[0].camera.fx_px",
+      {"hfov and fx", kCameraHead + cam + "      hfov_deg: 60\n      fx_px: 500   #<-\n" + kCameraTail, "aircraft[0].camera.fx_px",
        "cannot be given together"},
-      {"fx without the rest", kHead + "    camera: {fx_px: 500, fy_px: 500, cx_px: 320}   #<-\n" + kTail,
+      {"fx without the rest", kCameraHead + "    camera: {fx_px: 500, fy_px: 500, cx_px: 320}   #<-\n" + kCameraTail,
        "aircraft[0].camera.cy_px", "missing"},
-      {"negative rate", kHead + cam + "      rate_hz: -3   #<-\n" + kTail, "aircraft[0].camera.rate_hz", "must be > 0"},
-      {"negative latency", kHead + cam + "      latency_s: -0.1   #<-\n" + kTail, "aircraft[0].camera.latency_s",
+      {"negative rate", kCameraHead + cam + "      rate_hz: -3   #<-\n" + kCameraTail, "aircraft[0].camera.rate_hz", "must be > 0"},
+      {"negative latency", kCameraHead + cam + "      latency_s: -0.1   #<-\n" + kCameraTail, "aircraft[0].camera.latency_s",
        "must be >= 0"},
-      {"pitch and depression", kHead + cam + "      pitch_deg: 5\n      depression_deg: 5   #<-\n" + kTail,
+      {"pitch and depression", kCameraHead + cam + "      pitch_deg: 5\n      depression_deg: 5   #<-\n" + kCameraTail,
        "aircraft[0].camera.depression_deg", "cannot be given together"},
-      {"vision without camera", kHead + "    vision: {estimator: horizon}   #<-\n" + kTail, "aircraft[0].vision",
+      {"vision without camera", kCameraHead + "    vision: {estimator: horizon}   #<-\n" + kCameraTail, "aircraft[0].vision",
        "needs a 'camera:'"},
-      {"unknown estimator", kHead + "    camera: {}\n    vision: {estimator: horizn}   #<-\n" + kTail,
+      {"unknown estimator", kCameraHead + "    camera: {}\n    vision: {estimator: horizn}   #<-\n" + kCameraTail,
        "aircraft[0].vision.estimator", "unknown", "horizon"},
-      {"unknown between_frames", kHead + "    camera: {}\n    vision: {between_frames: integrate}   #<-\n" + kTail,
+      {"unknown between_frames", kCameraHead + "    camera: {}\n    vision: {between_frames: integrate}   #<-\n" + kCameraTail,
        "aircraft[0].vision.between_frames", "unknown", "integrate_rates"},
-      {"negative correction time", kHead + "    camera: {}\n    vision: {correction_time_s: -1}   #<-\n" + kTail,
+      {"negative correction time", kCameraHead + "    camera: {}\n    vision: {correction_time_s: -1}   #<-\n" + kCameraTail,
        "aircraft[0].vision.correction_time_s", "must be >= 0"},
-      {"landmarks without markers", kHead + "    camera: {}\n    vision: {estimator: landmarks}   #<-\n" + kTail,
+      {"landmarks without markers", kCameraHead + "    camera: {}\n    vision: {estimator: landmarks}   #<-\n" + kCameraTail,
        "aircraft[0].vision.estimator", "needs markers"},
-      {"feeds a missing controller", kHead + "    camera: {}\n    vision:\n      feeds: [3]   #<-\n" + kTail,
+      {"feeds a missing controller", kCameraHead + "    camera: {}\n    vision:\n      feeds: [3]   #<-\n" + kCameraTail,
        "aircraft[0].vision.feeds[0]", "does not exist"},
-      {"marker id too big", kHead + kTail + "scene:\n  markers:\n    - {id: 50, north_m: 0, east_m: 0}   #<-\n",
+      {"marker id too big", kCameraHead + kCameraTail + "scene:\n  markers:\n    - {id: 50, north_m: 0, east_m: 0}   #<-\n",
        "scene.markers[0].id", "between 0 and 49"},
       {"marker id twice",
-       kHead + kTail + "scene:\n  markers:\n    - {id: 2, north_m: 0, east_m: 0}\n    - {id: 2, north_m: 9, east_m: 0}   #<-\n",
+       kCameraHead + kCameraTail + "scene:\n  markers:\n    - {id: 2, north_m: 0, east_m: 0}\n    - {id: 2, north_m: 9, east_m: 0}   #<-\n",
        "scene.markers[1].id", "used twice"},
-      {"colour out of range", kHead + kTail + "scene:\n  ground_rgb: [10, 300, 10]   #<-\n", "scene.ground_rgb[1]",
+      {"colour out of range", kCameraHead + kCameraTail + "scene:\n  ground_rgb: [10, 300, 10]   #<-\n", "scene.ground_rgb[1]",
        "0..255"},
-      {"runway wider than long", kHead + kTail + "scene:\n  runway: {length_m: 40, width_m: 45}   #<-\n",
+      {"runway wider than long", kCameraHead + kCameraTail + "scene:\n  runway: {length_m: 40, width_m: 45}   #<-\n",
        "scene.runway.width_m", "must not exceed"},
   });
 }

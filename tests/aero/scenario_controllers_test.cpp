@@ -15,11 +15,11 @@ namespace {
 
 using namespace scenario_test;
 
-const std::string kHead = "aircraft:\n  - name: f4c\n    file: @AC\n    controllers:\n";  // lines 1-4
-const std::string kTail = "simulation: {duration_s: 10, dt_s: 0.01}\n";
+const std::string kControllersHead = "aircraft:\n  - name: f4c\n    file: @AC\n    controllers:\n";  // lines 1-4
+const std::string kControllersTail = "simulation: {duration_s: 10, dt_s: 0.01}\n";
 
 TEST(ScenarioControllers, PresetsAndLoopsLoadWithUnits) {
-  const Scenario s = load_text(kHead +
+  const Scenario s = load_text(kControllersHead +
                                "      - {type: pitch_attitude, gain: -0.1, offset_deg: 2}\n"
                                "      - {type: yaw_damper, gain: 1.5}\n"
                                "      - {type: roll_damper, gain: 0.2, sample_rate_hz: 50}\n"
@@ -27,7 +27,7 @@ TEST(ScenarioControllers, PresetsAndLoopsLoadWithUnits) {
                                "        loops:\n"
                                "          - {measured: psi, input: delta_a, gain: 0.5, offset_deg: -20}\n"
                                "          - {measured: airspeed, input: thrust, gain: -2000, offset: 3}\n" +
-                               kTail);
+                               kControllersTail);
   const auto& c = s.aircraft.at(0).controllers;
   ASSERT_EQ(c.size(), 4u);
   EXPECT_EQ(c[0].type, "pitch_attitude");
@@ -47,7 +47,7 @@ TEST(ScenarioControllers, PresetsAndLoopsLoadWithUnits) {
 }
 
 TEST(ScenarioControllers, LqrBySubsystemOrStates) {
-  const Scenario s = load_text(kHead +
+  const Scenario s = load_text(kControllersHead +
                                "      - type: lqr\n"
                                "        subsystem: lateral\n"
                                "        Q_diag: {phi: 1, psi: 4}\n"
@@ -59,7 +59,7 @@ TEST(ScenarioControllers, LqrBySubsystemOrStates) {
                                "        Q_diag: {theta: 10}\n"
                                "        R_diag: {delta_e: 1, thrust: 1e-8}\n"
                                "        discrete: false\n" +
-                               kTail);
+                               kControllersTail);
   const auto& c = s.aircraft.at(0).controllers;
   ASSERT_EQ(c.size(), 2u);
   EXPECT_EQ(c[0].kind, ControllerKind::Lqr);
@@ -73,7 +73,7 @@ TEST(ScenarioControllers, LqrBySubsystemOrStates) {
 }
 
 TEST(ScenarioControllers, LqTrackerReferenceSchedule) {
-  const Scenario s = load_text(kHead +
+  const Scenario s = load_text(kControllersHead +
                                "      - type: lq_tracker\n"
                                "        subsystem: attitude\n"
                                "        Q_diag: {phi: 1}\n"
@@ -82,7 +82,7 @@ TEST(ScenarioControllers, LqTrackerReferenceSchedule) {
                                "        reference:\n"
                                "          - {t_s: 2, phi_deg: 10}\n"
                                "          - {t_s: 20, phi_deg: 10, theta_rad: 0.01}\n" +
-                               kTail);
+                               kControllersTail);
   const ControllerSpec& c = s.aircraft.at(0).controllers.at(0);
   EXPECT_EQ(c.kind, ControllerKind::LqTracker);
   EXPECT_EQ(c.states.size(), 8u);
@@ -98,7 +98,7 @@ TEST(ScenarioControllers, LqTrackerReferenceSchedule) {
 TEST(ScenarioControllers, PerturbationOfATrimLoadsAndApplies) {
   const Scenario s = load_text("aircraft:\n  - name: f4c\n    file: @AC\n    initial:\n"
                                "      trim: {mode: level}\n"
-                               "      perturbation: {phi_deg: 30, theta_deg: -10, p_deg_s: 5}\n" + kTail);
+                               "      perturbation: {phi_deg: 30, theta_deg: -10, p_deg_s: 5}\n" + kControllersTail);
   const auto& p = s.aircraft.at(0).initial.perturbation;
   EXPECT_DOUBLE_EQ(p.phi_rad, 30.0 * kDeg);
   EXPECT_DOUBLE_EQ(p.theta_rad, -10.0 * kDeg);
@@ -117,66 +117,66 @@ TEST(ScenarioControllers, PerturbationOfATrimLoadsAndApplies) {
 TEST(ScenarioControllers, BadControllersNameFileLineFieldAndReason) {
   const std::string f = "aircraft[0].controllers[0]";
   std::vector<BadCase> c;
-  c.push_back({"unknown type", kHead + "      - {type: pitch_atitude, gain: 1}  #<-\n" + kTail, f + ".type",
+  c.push_back({"unknown type", kControllersHead + "      - {type: pitch_atitude, gain: 1}  #<-\n" + kControllersTail, f + ".type",
                "pitch_atitude", "pitch_attitude"});
-  c.push_back({"missing gain", kHead + "      - {type: roll_damper}  #<-\n" + kTail, f + ".gain", "missing"});
-  c.push_back({"negative washout", kHead + "      - {type: yaw_damper, gain: 1, washout_s: -1}  #<-\n" + kTail,
+  c.push_back({"missing gain", kControllersHead + "      - {type: roll_damper}  #<-\n" + kControllersTail, f + ".gain", "missing"});
+  c.push_back({"negative washout", kControllersHead + "      - {type: yaw_damper, gain: 1, washout_s: -1}  #<-\n" + kControllersTail,
                f + ".washout_s", "must be >= 0"});
-  c.push_back({"rate loop with offset", kHead + "      - {type: pitch_damper, gain: 1, offset_deg: 2}  #<-\n" + kTail,
+  c.push_back({"rate loop with offset", kControllersHead + "      - {type: pitch_damper, gain: 1, offset_deg: 2}  #<-\n" + kControllersTail,
                f, "takes no offset"});
-  c.push_back({"zero sample rate", kHead + "      - {type: roll_damper, gain: 1, sample_rate_hz: 0}  #<-\n" + kTail,
+  c.push_back({"zero sample rate", kControllersHead + "      - {type: roll_damper, gain: 1, sample_rate_hz: 0}  #<-\n" + kControllersTail,
                f + ".sample_rate_hz", "must be > 0"});
-  c.push_back({"unknown signal", kHead + "      - type: sas\n        loops:\n          - {measured: thetta, input: delta_e, gain: 1}  #<-\n" + kTail,
+  c.push_back({"unknown signal", kControllersHead + "      - type: sas\n        loops:\n          - {measured: thetta, input: delta_e, gain: 1}  #<-\n" + kControllersTail,
                f + ".loops[0].measured", "thetta", "theta"});
-  c.push_back({"empty loops", kHead + "      - type: sas\n        loops: []  #<-\n" + kTail, f + ".loops", "empty"});
-  c.push_back({"key of another type", kHead + "      - {type: lqr, gain: 1, subsystem: lateral}  #<-\n" + kTail,
+  c.push_back({"empty loops", kControllersHead + "      - type: sas\n        loops: []  #<-\n" + kControllersTail, f + ".loops", "empty"});
+  c.push_back({"key of another type", kControllersHead + "      - {type: lqr, gain: 1, subsystem: lateral}  #<-\n" + kControllersTail,
                f + ".gain", "unknown field"});
   c.push_back({"lqr both forms",
-               kHead + "      - type: lqr  #<-\n        subsystem: lateral\n        states: [v]\n"
-                       "        Q_diag: {v: 1}\n        R_diag: {delta_a: 1}\n" + kTail,
+               kControllersHead + "      - type: lqr  #<-\n        subsystem: lateral\n        states: [v]\n"
+                       "        Q_diag: {v: 1}\n        R_diag: {delta_a: 1}\n" + kControllersTail,
                f, "both 'subsystem' and 'states'"});
   c.push_back({"lqr missing R",
-               kHead + "      - type: lqr\n        subsystem: lateral\n        Q_diag: {phi: 1}\n"
-                       "        R_diag: {delta_a: 1}  #<-\n" + kTail,
+               kControllersHead + "      - type: lqr\n        subsystem: lateral\n        Q_diag: {phi: 1}\n"
+                       "        R_diag: {delta_a: 1}  #<-\n" + kControllersTail,
                f + ".R_diag", "no weight for input 'delta_r'"});
   c.push_back({"lqr R zero",
-               kHead + "      - type: lqr\n        subsystem: lateral\n        Q_diag: {phi: 1}\n"
-                       "        R_diag: {delta_a: 1, delta_r: 0}  #<-\n" + kTail,
+               kControllersHead + "      - type: lqr\n        subsystem: lateral\n        Q_diag: {phi: 1}\n"
+                       "        R_diag: {delta_a: 1, delta_r: 0}  #<-\n" + kControllersTail,
                f + ".R_diag.delta_r", "must be > 0"});
   c.push_back({"lqr Q negative",
-               kHead + "      - type: lqr\n        subsystem: lateral\n        Q_diag: {phi: -1}  #<-\n"
-                       "        R_diag: {delta_a: 1, delta_r: 1}\n" + kTail,
+               kControllersHead + "      - type: lqr\n        subsystem: lateral\n        Q_diag: {phi: -1}  #<-\n"
+                       "        R_diag: {delta_a: 1, delta_r: 1}\n" + kControllersTail,
                f + ".Q_diag.phi", "must be >= 0"});
   c.push_back({"lqr Q on a state not fed back",
-               kHead + "      - type: lqr\n        subsystem: lateral\n        Q_diag: {theta: 1}  #<-\n"
-                       "        R_diag: {delta_a: 1, delta_r: 1}\n" + kTail,
+               kControllersHead + "      - type: lqr\n        subsystem: lateral\n        Q_diag: {theta: 1}  #<-\n"
+                       "        R_diag: {delta_a: 1, delta_r: 1}\n" + kControllersTail,
                f + ".Q_diag.theta", "unknown field"});
   c.push_back({"lqr state twice",
-               kHead + "      - type: lqr\n        states: [u, u]  #<-\n        inputs: [delta_e]\n"
-                       "        Q_diag: {u: 1}\n        R_diag: {delta_e: 1}\n" + kTail,
+               kControllersHead + "      - type: lqr\n        states: [u, u]  #<-\n        inputs: [delta_e]\n"
+                       "        Q_diag: {u: 1}\n        R_diag: {delta_e: 1}\n" + kControllersTail,
                f + ".states[1]", "listed twice"});
-  c.push_back({"controllers not a list", kHead + "      type: lqr  #<-\n" + kTail, "aircraft[0].controllers",
+  c.push_back({"controllers not a list", kControllersHead + "      type: lqr  #<-\n" + kControllersTail, "aircraft[0].controllers",
                "must be a list"});
-  const std::string lqt = kHead + "      - type: lq_tracker\n        subsystem: lateral\n        Q_diag: {phi: 1}\n"
+  const std::string lqt = kControllersHead + "      - type: lq_tracker\n        subsystem: lateral\n        Q_diag: {phi: 1}\n"
                                   "        R_diag: {delta_a: 1, delta_r: 1}\n";  // lines 5-8
   c.push_back({"tracker without reference",
-               kHead + "      - type: lq_tracker  #<-\n        subsystem: lateral\n        Q_diag: {phi: 1}\n"
-                       "        R_diag: {delta_a: 1, delta_r: 1}\n" + kTail,
+               kControllersHead + "      - type: lq_tracker  #<-\n        subsystem: lateral\n        Q_diag: {phi: 1}\n"
+                       "        R_diag: {delta_a: 1, delta_r: 1}\n" + kControllersTail,
                f + ".reference", "missing"});
   c.push_back({"tracker times not increasing",
-               lqt + "        reference:\n          - {t_s: 5, phi_deg: 10}\n          - {t_s: 5}  #<-\n" + kTail,
+               lqt + "        reference:\n          - {t_s: 5, phi_deg: 10}\n          - {t_s: 5}  #<-\n" + kControllersTail,
                f + ".reference[1].t_s", "strictly increase"});
   c.push_back({"tracker reference on a state not fed back",
-               lqt + "        reference:\n          - {t_s: 5, theta_deg: 10}  #<-\n" + kTail,
+               lqt + "        reference:\n          - {t_s: 5, theta_deg: 10}  #<-\n" + kControllersTail,
                f + ".reference[0].theta_deg", "unknown field"});
-  c.push_back({"tracker zero horizon", lqt + "        horizon_s: 0  #<-\n        reference: [{t_s: 1}]\n" + kTail,
+  c.push_back({"tracker zero horizon", lqt + "        horizon_s: 0  #<-\n        reference: [{t_s: 1}]\n" + kControllersTail,
                f + ".horizon_s", "must be > 0"});
   const std::string init = "aircraft:\n  - name: f4c\n    file: @AC\n    initial:\n";  // lines 1-4
   c.push_back({"perturbation of a state",
-               init + "      state: {altitude_m: 1000, speed_m_s: 100}\n      perturbation: {phi_deg: 3}  #<-\n" + kTail,
+               init + "      state: {altitude_m: 1000, speed_m_s: 100}\n      perturbation: {phi_deg: 3}  #<-\n" + kControllersTail,
                "aircraft[0].initial.perturbation", "applies to a trim"});
   c.push_back({"pitch perturbation at the singularity",
-               init + "      trim: {mode: level}\n      perturbation: {theta_deg: 95}  #<-\n" + kTail,
+               init + "      trim: {mode: level}\n      perturbation: {theta_deg: 95}  #<-\n" + kControllersTail,
                "aircraft[0].initial.perturbation.theta_deg", "must lie between"});
   expect_load_errors(c);
 }

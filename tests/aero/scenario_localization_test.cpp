@@ -15,11 +15,11 @@ namespace {
 
 using namespace scenario_test;
 
-const std::string kHead = "aircraft:\n  - name: f4c\n    file: @AC\n    controllers:\n";  // lines 1-4
-const std::string kTail = "simulation: {duration_s: 10, dt_s: 0.01}\n";
+const std::string kLocalizationHead = "aircraft:\n  - name: f4c\n    file: @AC\n    controllers:\n";  // lines 1-4
+const std::string kLocalizationTail = "simulation: {duration_s: 10, dt_s: 0.01}\n";
 
 TEST(ScenarioLocalization, RequirementsScheduleAndOptionsLoadWithUnits) {
-  const Scenario s = load_text(kHead +
+  const Scenario s = load_text(kLocalizationHead +
                                "      - {type: speed_hold, gain: 2000, offset: 3}\n"
                                "      - type: localization\n"
                                "        sample_rate_hz: 50\n"
@@ -33,7 +33,7 @@ TEST(ScenarioLocalization, RequirementsScheduleAndOptionsLoadWithUnits) {
                                "        setpoints:\n"
                                "          - {t_s: 2, phi_deg: 30}\n"
                                "          - {t_s: 20, theta_rad: 0.1, psi_deg: -10}\n" +
-                               kTail);
+                               kLocalizationTail);
   const auto& c = s.aircraft.at(0).controllers;
   ASSERT_EQ(c.size(), 2u);
   EXPECT_EQ(c[0].kind, ControllerKind::Sas);
@@ -66,12 +66,12 @@ TEST(ScenarioLocalization, RequirementsScheduleAndOptionsLoadWithUnits) {
 }
 
 TEST(ScenarioLocalization, DefaultsAreThePapersAndParametersLoad) {
-  const Scenario s = load_text(kHead +
+  const Scenario s = load_text(kLocalizationHead +
                                "      - {type: localization}\n"
                                "      - type: localization\n"
                                "        parameters: {tau_s: 5, a: 0.7, mu_s: 0.5, d: [1.4, 3.3, 3.0],"
                                " kbar: [0.8, 4.4, 3.6], k: 100}\n" +
-                               kTail);
+                               kLocalizationTail);
   const auto& c = s.aircraft.at(0).controllers;
   ASSERT_EQ(c.size(), 2u);
   const LocalizationSpec& d = c[0].localization;  // seed 001, section 3.11
@@ -95,7 +95,7 @@ TEST(ScenarioLocalization, DefaultsAreThePapersAndParametersLoad) {
 }
 
 TEST(ScenarioLocalization, RobustnessFieldsLoadWithUnitsAndDefaults) {
-  const Scenario s = load_text(kHead +
+  const Scenario s = load_text(kLocalizationHead +
                                "      - type: localization\n"
                                "        heading_setpoint: coordinated_turn\n"
                                "        model_error: {mass: 1.2, inertia: 0.8, control_derivatives: 1.2}\n"
@@ -104,7 +104,7 @@ TEST(ScenarioLocalization, RobustnessFieldsLoadWithUnitsAndDefaults) {
                                "        model_error: {inertia: 1.2}\n"
                                "        measurement_noise: {sigma_rad: 0.001}\n"
                                "      - {type: localization}\n" +
-                               kTail);
+                               kLocalizationTail);
   const auto& c = s.aircraft.at(0).controllers;
   ASSERT_EQ(c.size(), 3u);
   const LocalizationSpec& a = c[0].localization;
@@ -131,60 +131,60 @@ TEST(ScenarioLocalization, RobustnessFieldsLoadWithUnitsAndDefaults) {
 
 TEST(ScenarioLocalization, BadEntriesNameFileLineFieldAndReason) {
   const std::string f = "aircraft[0].controllers[0]";
-  const std::string loc = kHead + "      - type: localization\n";  // the entry is line 5
+  const std::string loc = kLocalizationHead + "      - type: localization\n";  // the entry is line 5
   std::vector<BadCase> c;
-  c.push_back({"unknown option value", loc + "        derivatives: exakt  #<-\n" + kTail, f + ".derivatives",
+  c.push_back({"unknown option value", loc + "        derivatives: exakt  #<-\n" + kLocalizationTail, f + ".derivatives",
                "exakt", "exact"});
-  c.push_back({"unknown key", loc + "        setpoint: []  #<-\n" + kTail, f + ".setpoint", "unknown field",
+  c.push_back({"unknown key", loc + "        setpoint: []  #<-\n" + kLocalizationTail, f + ".setpoint", "unknown field",
                "setpoints"});
-  c.push_back({"both forms", loc + "        requirements: {tau_s: 5}\n        parameters: {k: 1}  #<-\n" + kTail,
+  c.push_back({"both forms", loc + "        requirements: {tau_s: 5}\n        parameters: {k: 1}  #<-\n" + kLocalizationTail,
                f + ".parameters", "together with 'requirements'"});
-  c.push_back({"tau list of two", loc + "        requirements: {tau_s: [5, 5]}  #<-\n" + kTail,
+  c.push_back({"tau list of two", loc + "        requirements: {tau_s: [5, 5]}  #<-\n" + kLocalizationTail,
                f + ".requirements.tau_s", "2 entries, not 3"});
-  c.push_back({"negative damping", loc + "        requirements: {a: [0.7, -0.7, 0.7]}  #<-\n" + kTail,
+  c.push_back({"negative damping", loc + "        requirements: {a: [0.7, -0.7, 0.7]}  #<-\n" + kLocalizationTail,
                f + ".requirements.a[1]", "must be > 0"});
-  c.push_back({"quoted number", loc + "        requirements: {d0: '0.2'}  #<-\n" + kTail, f + ".requirements.d0",
+  c.push_back({"quoted number", loc + "        requirements: {d0: '0.2'}  #<-\n" + kLocalizationTail, f + ".requirements.d0",
                "quoted"});
   c.push_back({"two spellings", loc + "        requirements: {steady_error_max_rad: 0.01, steady_error_max_deg: 1}  #<-\n" +
-                                    kTail,
+                                    kLocalizationTail,
                f + ".requirements.steady_error_max_deg", "same quantity"});
-  c.push_back({"unknown requirement", loc + "        requirements: {tau: 5}  #<-\n" + kTail, f + ".requirements.tau",
+  c.push_back({"unknown requirement", loc + "        requirements: {tau: 5}  #<-\n" + kLocalizationTail, f + ".requirements.tau",
                "unknown field", "tau_s"});
-  c.push_back({"parameters incomplete", loc + "        parameters: {tau_s: 5, a: 0.7, mu_s: 0.5, d: 1, k: 100}  #<-\n" + kTail,
+  c.push_back({"parameters incomplete", loc + "        parameters: {tau_s: 5, a: 0.7, mu_s: 0.5, d: 1, k: 100}  #<-\n" + kLocalizationTail,
                f + ".parameters.kbar", "missing"});
-  c.push_back({"zero k", loc + "        parameters: {tau_s: 5, a: 0.7, mu_s: 0.5, d: 1, kbar: 1, k: 0}  #<-\n" + kTail,
+  c.push_back({"zero k", loc + "        parameters: {tau_s: 5, a: 0.7, mu_s: 0.5, d: 1, kbar: 1, k: 0}  #<-\n" + kLocalizationTail,
                f + ".parameters.k", "must be > 0"});
   c.push_back({"setpoint times not increasing",
                loc + "        setpoints:\n          - {t_s: 5, phi_deg: 10}\n          - {t_s: 5, phi_deg: 0}  #<-\n" +
-                   kTail,
+                   kLocalizationTail,
                f + ".setpoints[1].t_s", "later than the previous"});
-  c.push_back({"setpoint without time", loc + "        setpoints:\n          - {phi_deg: 10}  #<-\n" + kTail,
+  c.push_back({"setpoint without time", loc + "        setpoints:\n          - {phi_deg: 10}  #<-\n" + kLocalizationTail,
                f + ".setpoints[0].t_s", "missing"});
-  c.push_back({"setpoint negative time", loc + "        setpoints:\n          - {t_s: -1}  #<-\n" + kTail,
+  c.push_back({"setpoint negative time", loc + "        setpoints:\n          - {t_s: -1}  #<-\n" + kLocalizationTail,
                f + ".setpoints[0].t_s", "must be >= 0"});
   c.push_back({"pitch setpoint at the singularity", loc + "        setpoints:\n          - {t_s: 1, theta_deg: 85}  #<-\n" +
-                                                        kTail,
+                                                        kLocalizationTail,
                f + ".setpoints[0].theta_deg", "must lie between"});
-  c.push_back({"setpoint unknown angle", loc + "        setpoints:\n          - {t_s: 1, bank_deg: 30}  #<-\n" + kTail,
+  c.push_back({"setpoint unknown angle", loc + "        setpoints:\n          - {t_s: 1, bank_deg: 30}  #<-\n" + kLocalizationTail,
                f + ".setpoints[0].bank_deg", "unknown field"});
-  c.push_back({"empty setpoints", loc + "        setpoints: []  #<-\n" + kTail, f + ".setpoints", "empty"});
-  c.push_back({"speed hold with an angle offset", kHead + "      - {type: speed_hold, gain: 1, offset_deg: 2}  #<-\n" + kTail,
+  c.push_back({"empty setpoints", loc + "        setpoints: []  #<-\n" + kLocalizationTail, f + ".setpoints", "empty"});
+  c.push_back({"speed hold with an angle offset", kLocalizationHead + "      - {type: speed_hold, gain: 1, offset_deg: 2}  #<-\n" + kLocalizationTail,
                f + ".offset_deg", "unknown field"});
-  c.push_back({"localization key on a sas preset", kHead + "      - {type: roll_damper, gain: 1, setpoints: []}  #<-\n" + kTail,
+  c.push_back({"localization key on a sas preset", kLocalizationHead + "      - {type: roll_damper, gain: 1, setpoints: []}  #<-\n" + kLocalizationTail,
                f + ".setpoints", "unknown field"});
-  c.push_back({"model error factor zero", loc + "        model_error: {mass: 0}  #<-\n" + kTail,
+  c.push_back({"model error factor zero", loc + "        model_error: {mass: 0}  #<-\n" + kLocalizationTail,
                f + ".model_error.mass", "between 0.1 and 10", "factor"});
-  c.push_back({"model error as percent", loc + "        model_error: {inertia: 20}  #<-\n" + kTail,
+  c.push_back({"model error as percent", loc + "        model_error: {inertia: 20}  #<-\n" + kLocalizationTail,
                f + ".model_error.inertia", "between 0.1 and 10"});
-  c.push_back({"model error unknown key", loc + "        model_error: {inertias: 1.2}  #<-\n" + kTail,
+  c.push_back({"model error unknown key", loc + "        model_error: {inertias: 1.2}  #<-\n" + kLocalizationTail,
                f + ".model_error.inertias", "unknown field", "inertia"});
-  c.push_back({"noise negative sigma", loc + "        measurement_noise: {sigma_deg: [0.1, -0.1, 0.1]}  #<-\n" + kTail,
+  c.push_back({"noise negative sigma", loc + "        measurement_noise: {sigma_deg: [0.1, -0.1, 0.1]}  #<-\n" + kLocalizationTail,
                f + ".measurement_noise.sigma_deg[1]", "must be >= 0"});
-  c.push_back({"noise without sigma", loc + "        measurement_noise: {seed: 3}  #<-\n" + kTail,
+  c.push_back({"noise without sigma", loc + "        measurement_noise: {seed: 3}  #<-\n" + kLocalizationTail,
                f + ".measurement_noise.sigma_deg", "missing"});
-  c.push_back({"noise negative seed", loc + "        measurement_noise: {sigma_deg: 0.1, seed: -1}  #<-\n" + kTail,
+  c.push_back({"noise negative seed", loc + "        measurement_noise: {sigma_deg: 0.1, seed: -1}  #<-\n" + kLocalizationTail,
                f + ".measurement_noise.seed", ""});
-  c.push_back({"heading setpoint value", loc + "        heading_setpoint: turn  #<-\n" + kTail,
+  c.push_back({"heading setpoint value", loc + "        heading_setpoint: turn  #<-\n" + kLocalizationTail,
                f + ".heading_setpoint", "turn", "coordinated_turn"});
   expect_load_errors(c);
 }

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "aero/scenario_loader.h"
+#include "tests/test_constants.h"
 #include "test_paths.h"
 
 namespace aero {
@@ -18,7 +19,6 @@ namespace scenario_test {
 
 namespace fs = std::filesystem;
 
-constexpr double kDeg = M_PI / 180.0;
 constexpr double kKt = 1852.0 / 3600.0;
 constexpr double kFt = 0.3048;
 constexpr double kLbf = 4.4482216152605;

@@ -2,6 +2,7 @@
 // reference is a trim by construction), from a second method (1-D bisection on
 // the wind-axis force balance), and from Newton's law in the inertial frame.
 #include "aero/trim.h"
+#include "tests/test_constants.h"
 
 #include <gtest/gtest.h>
 
@@ -16,7 +17,6 @@
 
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
 
 aero::SixDofParams params_of(const aero::Aircraft& ac) {
   aero::SixDofParams p;

@@ -43,7 +43,7 @@ using aero::DrydenTurbulence;
 using aero::Exceedance;
 
 constexpr double kFt = 0.3048;
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kNaNValue = std::numeric_limits<double>::quiet_NaN();
 
 double rho_u(double a_tau) { return std::exp(-std::fabs(a_tau)); }
 double rho_vw(double a_tau) { return (1.0 - std::fabs(a_tau) / 2.0) * std::exp(-std::fabs(a_tau)); }
@@ -137,7 +137,7 @@ TEST(DrydenStep, TransverseModelMatchesVanLoanAndTheTaylorSeries) {
   EXPECT_EQ(zero.Phi, Eigen::Matrix2d::Identity());
   EXPECT_EQ(zero.L, Eigen::Matrix2d::Zero());
   EXPECT_THROW(aero::dryden_transverse_step(-1.0), std::invalid_argument);
-  EXPECT_THROW(aero::dryden_longitudinal_step(kNaN), std::invalid_argument);
+  EXPECT_THROW(aero::dryden_longitudinal_step(kNaNValue), std::invalid_argument);
 }
 
 TEST(DrydenStep, DiscreteModelsReproduceTheDrydenAutocovariancesExactlyAtEverySampleLag) {
@@ -395,14 +395,14 @@ TEST(DrydenTurbulence, InvalidInputsThrowNamingTheField) {
   s.L_w_m = 0.0;
   EXPECT_NE(message([&] { DrydenTurbulence(DrydenParams::fixed_scales(s), 1); }).find("L_w_m = 0"), std::string::npos);
   s = test_scales();
-  s.L_u_m = kNaN;
+  s.L_u_m = kNaNValue;
   EXPECT_NE(message([&] { DrydenTurbulence(DrydenParams::fixed_scales(s), 1); }).find("L_u_m = nan"), std::string::npos);
   EXPECT_NE(message([&] { DrydenTurbulence(DrydenParams::mil_f_8785c(-3.0, Exceedance::P1e_2), 1); }).find("W20_m_s = -3"),
             std::string::npos);
   DrydenTurbulence t(DrydenParams::fixed_scales(test_scales()), 1);
   EXPECT_NE(message([&] { t.step(-0.01, 50.0, 100.0); }).find("dt_s = -0.01"), std::string::npos);
   EXPECT_NE(message([&] { t.step(0.01, -5.0, 100.0); }).find("V_m_s = -5"), std::string::npos);
-  EXPECT_NE(message([&] { t.step(0.01, 50.0, kNaN); }).find("altitude_m = nan"), std::string::npos);
+  EXPECT_NE(message([&] { t.step(0.01, 50.0, kNaNValue); }).find("altitude_m = nan"), std::string::npos);
   EXPECT_NO_THROW(t.step(0.01, 0.0, 100.0));  // V = 0: frozen
   const Eigen::Vector3d frozen = t.gust_B_m_s(100.0);
   EXPECT_EQ(t.step(0.5, 0.0, 100.0), frozen);

@@ -13,12 +13,12 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
-struct Setup {
+struct CameraSetup {
   vision::Intrinsics k = vision::Intrinsics::from_horizontal_fov(640, 480, 60 * kDeg);
   vision::CameraMount mount;
   plugin::CameraScene scene;
   aero::RigidBodyState s;
-  Setup(double noise) : effects_noise(noise) {
+  CameraSetup(double noise) : effects_noise(noise) {
     cv::setNumThreads(1);
     mount.R_BC = vision::CameraMount::forward_looking_depressed(10 * kDeg);
     plugin::RunwayPaint rw;
@@ -38,7 +38,7 @@ struct Setup {
 };
 
 void BM_CameraRender640x480(benchmark::State& state) {
-  Setup st(static_cast<double>(state.range(0)));
+  CameraSetup st(static_cast<double>(state.range(0)));
   plugin::ImageEffects fx;
   fx.noise_sigma = st.effects_noise;
   const plugin::CameraRenderer r(st.k, st.scene, fx);
@@ -58,7 +58,7 @@ namespace {
 // Render + estimate: the renderer's frame through VisionAttitudeSensor::estimate
 // (control/vision/attitude_sensor.h), horizon and combined (landmarks + horizon).
 void BM_CameraRenderAndEstimate640x480(benchmark::State& state) {
-  Setup st(0.0);
+  CameraSetup st(0.0);
   const plugin::CameraRenderer r(st.k, st.scene);
   const vision::CameraPose pose = vision::camera_pose(st.s, st.mount);
   vision::VisionSensorSettings vs;

@@ -16,7 +16,7 @@
 
 namespace {
 
-struct F4c {
+struct EngineF4c {
   aero::Aircraft ac = aero::load_aircraft(AEROBULLET_SOURCE_DIR "/worlds/aircraft/f4c.yaml");
   std::shared_ptr<const aero::AeroModel> model = std::make_shared<aero::PerturbationModel>(ac, 9.80665);
   aero::SixDofParams params = [this] {
@@ -42,29 +42,29 @@ struct F4c {
   }
 };
 
-const F4c& f4c() {
-  static const F4c f;
+const EngineF4c& engine_f4c() {
+  static const EngineF4c f;
   return f;
 }
 
 control::FlightLog native(double amplitude, double dt, double duration, control::NativeIntegrator integ,
                           bool ideal_actuators = false) {
-  control::AircraftChain c = f4c().chain(amplitude, ideal_actuators);
+  control::AircraftChain c = engine_f4c().chain(amplitude, ideal_actuators);
   control::NativeOptions o;
   o.dt_s = dt;
   o.steps = std::lround(duration / dt);
   o.integrator = integ;
   o.log_every = static_cast<int>(std::lround(0.1 / dt));
-  return control::run_native("f4c", c, f4c().trim.point.state, o);
+  return control::run_native("f4c", c, engine_f4c().trim.point.state, o);
 }
 
 control::FlightLog linear(double amplitude, double dt, double duration) {
-  control::AircraftChain c = f4c().chain(amplitude);
+  control::AircraftChain c = engine_f4c().chain(amplitude);
   control::RunOptions o;
   o.dt_s = dt;
   o.steps = std::lround(duration / dt);
   o.log_every = static_cast<int>(std::lround(0.1 / dt));
-  return control::run_linear("f4c", c, f4c().trim.point, o);
+  return control::run_linear("f4c", c, engine_f4c().trim.point, o);
 }
 
 double max_abs_diff_u(const control::FlightLog& a, const control::FlightLog& b) {
@@ -135,8 +135,8 @@ TEST(LinearEngine, DifferenceFromNonlinearGrowsWithTheInput) {
 }
 
 TEST(LinearEngine, RejectsATurningTrim) {
-  control::AircraftChain c = f4c().chain(0);
-  aero::OperatingPoint op = f4c().trim.point;
+  control::AircraftChain c = engine_f4c().chain(0);
+  aero::OperatingPoint op = engine_f4c().trim.point;
   op.state.w_B_rad_s = {0, 0.01, 0.02};
   EXPECT_THROW(control::run_linear("x", c, op, {}), std::invalid_argument);
 }

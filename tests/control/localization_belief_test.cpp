@@ -20,12 +20,12 @@
 #include <cmath>
 
 #include "control/localization/localization_flight_controller.h"
+#include "tests/test_constants.h"
 #include "f4c_fixture.h"
 
 namespace {
 
 using namespace control::localization;
-constexpr double kDeg = M_PI / 180.0;
 
 control::ControllerContext context() {
   control::ControllerContext cc = test_f4c::context(0.01);

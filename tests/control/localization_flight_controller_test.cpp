@@ -14,6 +14,7 @@
 #include <stdexcept>
 
 #include "control/controller_factory.h"
+#include "tests/test_constants.h"
 #include "control/localization/euler_kinematics.h"
 #include "control/localization/localization_flight_controller.h"
 #include "control/localization/parameter_design.h"
@@ -22,9 +23,8 @@
 namespace {
 
 using namespace control::localization;
-constexpr double kDeg = M_PI / 180.0;
 
-control::ControllerContext context() {
+control::ControllerContext flight_controller_context() {
   const auto& f = test_f4c::f4c();
   control::ControllerContext cc;
   cc.model = f.model.get();
@@ -51,7 +51,7 @@ TEST(LocalizationFlightController, HoldsTheTrimWithTheTrimDeflections) {
   const control::SignalFrame z = control::read_signals(f.trim.point.state, Eigen::Vector3d::Zero());
   const aero::Controls& ut = f.trim.point.controls;
   for (auto d : {aero::LocalizationDerivatives::Filters, aero::LocalizationDerivatives::Exact}) {
-    auto c = make_localization_controller(spec(d), context(), 0.02);
+    auto c = make_localization_controller(spec(d), flight_controller_context(), 0.02);
     aero::Controls xi = ut;
     xi.thrust_N = 1234.0;  // passed through
     for (int n = 0; n < 50; ++n) {  // t < 2 s: setpoints = trim angles
@@ -65,7 +65,7 @@ TEST(LocalizationFlightController, HoldsTheTrimWithTheTrimDeflections) {
 }
 
 TEST(LocalizationFlightController, ScheduleSwitchesAtItsTimes) {
-  auto c = make_localization_controller(spec(aero::LocalizationDerivatives::Filters), context(), 0.02);
+  auto c = make_localization_controller(spec(aero::LocalizationDerivatives::Filters), flight_controller_context(), 0.02);
   const Eigen::Vector3d trim = paper_order(aero::euler_from_quaternion(test_f4c::f4c().trim.point.state.q_NB));
   EXPECT_EQ(c->setpoints_at(1.99), trim);
   EXPECT_NEAR((c->setpoints_at(2.0) - trim - Eigen::Vector3d(0, 30 * kDeg, 0)).norm(), 0.0, 1e-15);
@@ -74,7 +74,7 @@ TEST(LocalizationFlightController, ScheduleSwitchesAtItsTimes) {
 
 TEST(LocalizationFlightController, RequirementsGiveTheDesignOfDesignParameters) {
   const auto& f = test_f4c::f4c();
-  auto c = make_localization_controller(spec(aero::LocalizationDerivatives::Filters), context(), 0.02);
+  auto c = make_localization_controller(spec(aero::LocalizationDerivatives::Filters), flight_controller_context(), 0.02);
   DesignRequirements req;
   req.feedforward_rad = Eigen::Vector3d(f.trim.point.controls.delta_e_rad, f.trim.point.controls.delta_a_rad,
                                         f.trim.point.controls.delta_r_rad);
@@ -91,7 +91,7 @@ TEST(LocalizationFlightController, RequirementsGiveTheDesignOfDesignParameters) 
 
 TEST(LocalizationFlightController, LawFailureNamesTheTime) {
   const auto& f = test_f4c::f4c();
-  auto c = make_localization_controller(spec(aero::LocalizationDerivatives::Filters), context(), 0.02);
+  auto c = make_localization_controller(spec(aero::LocalizationDerivatives::Filters), flight_controller_context(), 0.02);
   control::SignalFrame z = control::read_signals(f.trim.point.state, Eigen::Vector3d::Zero());
   z.airspeed_m_s = 0.0;  // u = 0: K1 = k u^-2 kbar undefined
   try {
@@ -104,7 +104,7 @@ TEST(LocalizationFlightController, LawFailureNamesTheTime) {
 }
 
 TEST(LocalizationFlightController, RequirementsNeedATrimmedStart) {
-  control::ControllerContext cc = context();
+  control::ControllerContext cc = flight_controller_context();
   cc.trimmed = false;
   EXPECT_THROW(make_localization_controller(spec(aero::LocalizationDerivatives::Filters), cc, 0.02),
                std::invalid_argument);

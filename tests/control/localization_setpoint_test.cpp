@@ -14,11 +14,11 @@
 #include <stdexcept>
 
 #include "control/localization/setpoint_schedule.h"
+#include "tests/test_constants.h"
 
 namespace {
 
 using namespace control::localization;
-constexpr double kDeg = M_PI / 180.0;
 constexpr double kG = 9.80665, kV = 178.0;
 
 SetpointScheduleConfig turn(double bank_rad, double t_s = 2.0) {

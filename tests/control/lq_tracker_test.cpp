@@ -21,6 +21,7 @@
 //    tracker on the 8-state attitude model track theta +5 deg, phi +10 deg;
 //  - bad input gives std::invalid_argument / std::domain_error naming the argument.
 #include "aero/eigen_dense.h"
+#include "tests/test_constants.h"
 
 #include "control/lq_tracker.h"
 
@@ -384,7 +385,7 @@ struct F4cModels {
   control::DiscreteStateSpace full_d;  // 12 states x 4 inputs, dt 0.02 s
 };
 
-const F4cModels& f4c() {
+const F4cModels& f4c_models() {
   static const F4cModels m = [] {
     const aero::Aircraft ac = aero::load_aircraft(AEROBULLET_SOURCE_DIR "/worlds/aircraft/f4c.yaml");
     aero::SixDofParams p;
@@ -401,7 +402,6 @@ const F4cModels& f4c() {
 }
 
 const std::vector<std::string> kMoments{"delta_e", "delta_a", "delta_r"};
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 // Bryson-style weights (1 / acceptable value^2): theta 2 deg, phi 5 deg, rates 0.2 rad/s,
 // speeds 5 m/s; surfaces 10 deg, thrust 20 kN.  Zero on psi and the positions (not tracked).
@@ -446,7 +446,7 @@ void expect_within_surface_limits(const ClosedLoopRun& run) {
 }
 
 TEST(LqTrackerF4c, TwelveStatesWithMomentControlsAreNotStabilizable) {
-  const auto sys = control::tracking_model(f4c().full, {}, kMoments);
+  const auto sys = control::tracking_model(f4c_models().full, {}, kMoments);
   ASSERT_EQ(sys.num_states(), 12);
   ASSERT_EQ(sys.num_inputs(), 3);
   const auto z = control::zoh_matrices(sys.A, sys.B, 0.02);
@@ -459,7 +459,7 @@ TEST(LqTrackerF4c, TwelveStatesWithMomentControlsAreNotStabilizable) {
   EXPECT_LT(sv(11), 1e-12 * sv(0)) << "smallest singular value " << sv(11);
   EXPECT_GT(sv(10), 1e-6 * sv(0));  // exactly one uncontrollable direction
   for (const char* s : {"north", "down"})
-    EXPECT_EQ(f4c().full.A.col(f4c().full.state_index(s)).cwiseAbs().maxCoeff(), 0.0) << s;
+    EXPECT_EQ(f4c_models().full.A.col(f4c_models().full.state_index(s)).cwiseAbs().maxCoeff(), 0.0) << s;
   const MatrixXd Q = MatrixXd::Identity(12, 12), R = MatrixXd::Identity(3, 3);
   const std::string msg = message_of([&] { control::steady_state_lq_tracker(z.Ad, z.Bd, Q, R); });
   EXPECT_NE(msg.find("not stabilizable"), std::string::npos) << msg;
@@ -467,11 +467,11 @@ TEST(LqTrackerF4c, TwelveStatesWithMomentControlsAreNotStabilizable) {
   EXPECT_THROW(control::solve_dare(z.Ad, z.Bd, Q, R), std::invalid_argument);
   // Removing the cause either way makes it stabilizable: thrust as a second longitudinal
   // input, or dropping north (the 11-state model).
-  const auto z4 = control::zoh_matrices(f4c().full.A, f4c().full.B, 0.02);
+  const auto z4 = control::zoh_matrices(f4c_models().full.A, f4c_models().full.B, 0.02);
   EXPECT_NO_THROW(control::solve_dare(z4.Ad, z4.Bd, Q, MatrixXd::Identity(4, 4)));
-  std::vector<std::string> no_north = f4c().full.states;
-  no_north.erase(no_north.begin() + f4c().full.state_index("north"));
-  const auto s11 = control::tracking_model(f4c().full, no_north, kMoments);
+  std::vector<std::string> no_north = f4c_models().full.states;
+  no_north.erase(no_north.begin() + f4c_models().full.state_index("north"));
+  const auto s11 = control::tracking_model(f4c_models().full, no_north, kMoments);
   const auto z11 = control::zoh_matrices(s11.A, s11.B, 0.02);
   EXPECT_NO_THROW(control::solve_dare(z11.Ad, z11.Bd, MatrixXd::Identity(11, 11), R));
 }
@@ -479,7 +479,7 @@ TEST(LqTrackerF4c, TwelveStatesWithMomentControlsAreNotStabilizable) {
 TEST(LqTrackerF4c, FiniteHorizonTracksBankAndPitchOnTheTwelveStateModel) {
   // The paper's setting: 12 states, the three moment controls, step reference theta +5 deg,
   // phi +10 deg (deviations from trim), horizon 10 s at dt 0.02 s.
-  const auto sys = control::tracking_model(f4c().full, {}, kMoments);
+  const auto sys = control::tracking_model(f4c_models().full, {}, kMoments);
   const auto z = control::zoh_matrices(sys.A, sys.B, 0.02);
   const VectorXd xbar = control::vector_by_name(sys.state_names, {{"theta", 5 * kDeg}, {"phi", 10 * kDeg}});
   const int N = 500;
@@ -514,13 +514,13 @@ TEST(LqTrackerF4c, SteadyStateWithThrustTracksPitchAndBank) {
   // Simulated on the full 12-state model with the gains padded by zeros.
   const std::vector<std::string> st8{"u", "v", "w", "p", "q", "r", "theta", "phi"};
   const std::vector<std::string> in4{"delta_e", "delta_a", "delta_r", "thrust"};
-  const auto sys = control::tracking_model(f4c().full, st8, in4);
+  const auto sys = control::tracking_model(f4c_models().full, st8, in4);
   const auto z = control::zoh_matrices(sys.A, sys.B, 0.02);
   const VectorXd xbar = control::vector_by_name(st8, {{"theta", 5 * kDeg}, {"phi", 10 * kDeg}});
   const auto ss = control::steady_state_lq_tracker(z.Ad, z.Bd, f4c_state_weight(st8), f4c_input_weight(in4));
   EXPECT_LT(ss.closed_loop_poles.cwiseAbs().maxCoeff(), 1.0);
   // Embed into the 12-state model.
-  const auto& full = f4c().full;
+  const auto& full = f4c_models().full;
   const auto z12 = control::zoh_matrices(full.A, full.B, 0.02);
   MatrixXd W12 = MatrixXd::Zero(4, 12), H12 = MatrixXd::Zero(4, 12);
   for (std::size_t j = 0; j < st8.size(); ++j) {
@@ -549,7 +549,7 @@ TEST(LqTrackerF4c, SteadyStateWithThrustTracksPitchAndBank) {
 
 TEST(LqTrackerF4c, SteadyStateWithMomentControlsOnlyCannotHoldPitch) {
   const std::vector<std::string> st8{"u", "v", "w", "p", "q", "r", "theta", "phi"};
-  const auto sys = control::tracking_model(f4c().full, st8, kMoments);
+  const auto sys = control::tracking_model(f4c_models().full, st8, kMoments);
   const auto z = control::zoh_matrices(sys.A, sys.B, 0.02);
   const VectorXd xbar = control::vector_by_name(st8, {{"theta", 5 * kDeg}, {"phi", 10 * kDeg}});
   const auto ss = control::steady_state_lq_tracker(z.Ad, z.Bd, f4c_state_weight(st8), f4c_input_weight(kMoments));
@@ -609,7 +609,7 @@ TEST(LqTrackerInput, RejectsBadArgumentsWithNamedMessages) {
   // Names.
   EXPECT_TRUE(has(msg([] { control::vector_by_name({"a", "b"}, {{"c", 1.0}}); }), "unknown name 'c'; valid names: a, b"));
   EXPECT_TRUE(has(msg([] { control::vector_by_name({"a", "b"}, {{"a", 1.0}, {"a", 2.0}}); }), "'a' is given twice"));
-  EXPECT_THROW(control::tracking_model(f4c().full, {"theta", "bogus"}, kMoments), std::invalid_argument);
+  EXPECT_THROW(control::tracking_model(f4c_models().full, {"theta", "bogus"}, kMoments), std::invalid_argument);
   // Steady state: sizes of the adjoint map; a singular S has no paper center.
   EXPECT_THROW(control::steady_state_adjoint_gain(MatrixXd::Zero(2, 3), Q), std::invalid_argument);
   const auto t0 = control::lq_tracker(A, B, MatrixXd::Zero(2, 2), R, MatrixXd::Zero(2, 2), 2, ref3);

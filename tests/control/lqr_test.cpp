@@ -35,7 +35,7 @@ namespace {
 
 using Eigen::MatrixXd;
 
-MatrixXd scalar(double v) { return MatrixXd::Constant(1, 1, v); }
+MatrixXd lqr_scalar(double v) { return MatrixXd::Constant(1, 1, v); }
 
 // A fixed non-normal 4x4 with 2 inputs, badly scaled like an aircraft model.
 void system4(MatrixXd& A, MatrixXd& B) {
@@ -55,7 +55,7 @@ TEST(Lqr, DoubleIntegratorKnownGain) {
   MatrixXd A(2, 2), B(2, 1);
   A << 0, 1, 0, 0;
   B << 0, 1;
-  const auto r = control::lqr(A, B, MatrixXd::Identity(2, 2), scalar(1.0));
+  const auto r = control::lqr(A, B, MatrixXd::Identity(2, 2), lqr_scalar(1.0));
   ASSERT_EQ(r.K.rows(), 1);
   ASSERT_EQ(r.K.cols(), 2);
   EXPECT_NEAR(r.K(0, 0), 1.0, 1e-13);
@@ -71,7 +71,7 @@ TEST(Dlqr, ScalarMatchesClosedForm) {
   const double p = r - q * b * b - a * a * r;
   const double x = (-p + std::sqrt(p * p + 4.0 * b * b * q * r)) / (2.0 * b * b);
   const double k = a * b * x / (r + b * b * x);
-  const auto res = control::dlqr(scalar(a), scalar(b), scalar(q), scalar(r));
+  const auto res = control::dlqr(lqr_scalar(a), lqr_scalar(b), lqr_scalar(q), lqr_scalar(r));
   EXPECT_NEAR(res.K(0, 0), k, 1e-13);
   EXPECT_NEAR(res.closed_loop_poles(0).real(), a - b * k, 1e-13);
   EXPECT_LT(std::abs(res.closed_loop_poles(0)), 1.0);
@@ -117,10 +117,10 @@ TEST(Lqr, RejectsIllPosedProblems) {
   MatrixXd A(2, 2), B(2, 1);
   A << 1, 0, 0, -1;
   B << 0, 1;
-  EXPECT_THROW(control::lqr(A, B, MatrixXd::Identity(2, 2), scalar(1.0)), std::invalid_argument);
+  EXPECT_THROW(control::lqr(A, B, MatrixXd::Identity(2, 2), lqr_scalar(1.0)), std::invalid_argument);
   EXPECT_THROW(control::lqr(A, MatrixXd::Identity(2, 2), MatrixXd::Identity(2, 2), -MatrixXd::Identity(2, 2)),
                std::invalid_argument);
-  EXPECT_THROW(control::dlqr(A * 2, B, MatrixXd::Identity(2, 2), scalar(1.0)), std::invalid_argument);
+  EXPECT_THROW(control::dlqr(A * 2, B, MatrixXd::Identity(2, 2), lqr_scalar(1.0)), std::invalid_argument);
 }
 
 TEST(Lqr, F4cLongitudinalIsStabilizedWithIdentityWeights) {

@@ -37,7 +37,7 @@ namespace {
 
 using Eigen::MatrixXd;
 
-MatrixXd scalar(double v) { return MatrixXd::Constant(1, 1, v); }
+MatrixXd riccati_scalar(double v) { return MatrixXd::Constant(1, 1, v); }
 
 // A random problem: A with eigenvalues spread around the imaginary axis (or
 // the unit circle: scale ~1.2), B generic (controllable with probability 1),
@@ -73,7 +73,7 @@ bool schur_stable(const MatrixXd& M) {
 }
 
 template <class F>
-std::string message_of(F&& f) {
+std::string riccati_message_of(F&& f) {
   try {
     f();
   } catch (const std::exception& e) {
@@ -85,7 +85,7 @@ std::string message_of(F&& f) {
 TEST(Care, ScalarMatchesClosedForm) {
   for (const double a : {-2.0, 0.0, 1.5}) {
     const double b = 0.7, q = 3.0, r = 0.4;
-    const auto s = control::solve_care(scalar(a), scalar(b), scalar(q), scalar(r));
+    const auto s = control::solve_care(riccati_scalar(a), riccati_scalar(b), riccati_scalar(q), riccati_scalar(r));
     const double x = (a + std::sqrt(a * a + b * b * q / r)) * r / (b * b);
     EXPECT_NEAR(s.X(0, 0), x, 1e-13 * x) << "a = " << a;
     EXPECT_LT(s.relative_residual, 1e-14);
@@ -94,7 +94,7 @@ TEST(Care, ScalarMatchesClosedForm) {
 
 TEST(Care, ScalarUnstableWithZeroStateWeightStabilizes) {
   // q = 0, a > 0: x = 2 a r / b^2 (the closed form above), closed loop a - b^2 x / r = -a.
-  const auto s = control::solve_care(scalar(2.0), scalar(1.0), scalar(0.0), scalar(1.0));
+  const auto s = control::solve_care(riccati_scalar(2.0), riccati_scalar(1.0), riccati_scalar(0.0), riccati_scalar(1.0));
   EXPECT_NEAR(s.X(0, 0), 4.0, 1e-13);
 }
 
@@ -104,7 +104,7 @@ TEST(Care, DoubleIntegratorMatchesHandSolution) {
   B << 0, 1;
   const double r3 = std::sqrt(3.0);
   X << r3, 1, 1, r3;
-  const auto s = control::solve_care(A, B, MatrixXd::Identity(2, 2), scalar(1.0));
+  const auto s = control::solve_care(A, B, MatrixXd::Identity(2, 2), riccati_scalar(1.0));
   EXPECT_LT((s.X - X).norm(), 1e-13);
   EXPECT_LT(s.residual, 1e-13);
 }
@@ -143,7 +143,7 @@ TEST(Care, StabilizableButUncontrollableStableModeIsAccepted) {
   MatrixXd A(2, 2), B(2, 1);
   A << -1, 0, 0, 2;
   B << 0, 1;
-  const auto s = control::solve_care(A, B, MatrixXd::Identity(2, 2), scalar(1.0));
+  const auto s = control::solve_care(A, B, MatrixXd::Identity(2, 2), riccati_scalar(1.0));
   EXPECT_NEAR(s.X(0, 0), 0.5, 1e-13);
   EXPECT_NEAR(s.X(1, 1), 2.0 + std::sqrt(5.0), 1e-12);
   EXPECT_NEAR(s.X(0, 1), 0.0, 1e-12);
@@ -183,11 +183,11 @@ TEST(RiccatiErrors, NearlyUncontrollableUnstableModeIsRejected) {
   MatrixXd A(2, 2), B(2, 1);
   A << 1, 0, 0, -1;
   B << 1e-12, 1;
-  const std::string msg = message_of([&] { control::solve_care(A, B, MatrixXd::Identity(2, 2), scalar(1.0)); });
+  const std::string msg = riccati_message_of([&] { control::solve_care(A, B, MatrixXd::Identity(2, 2), riccati_scalar(1.0)); });
   EXPECT_NE(msg.find("not stabilizable"), std::string::npos) << msg;
   EXPECT_NE(msg.find("8.94"), std::string::npos) << msg;  // 2e-12 / sqrt 5 = 8.944e-13
   B(0, 0) = 1e-6;
-  const auto s = control::solve_care(A, B, MatrixXd::Identity(2, 2), scalar(1.0));
+  const auto s = control::solve_care(A, B, MatrixXd::Identity(2, 2), riccati_scalar(1.0));
   EXPECT_TRUE(hurwitz(A - B * B.transpose() * s.X));
   EXPECT_LT(s.relative_residual, 1e-10);
 }
@@ -195,7 +195,7 @@ TEST(RiccatiErrors, NearlyUncontrollableUnstableModeIsRejected) {
 TEST(Dare, ScalarMatchesClosedForm) {
   for (const double a : {0.5, 1.0, -1.8, 3.0}) {
     const double b = 0.6, q = 2.0, r = 0.3;
-    const auto s = control::solve_dare(scalar(a), scalar(b), scalar(q), scalar(r));
+    const auto s = control::solve_dare(riccati_scalar(a), riccati_scalar(b), riccati_scalar(q), riccati_scalar(r));
     const double p = r - q * b * b - a * a * r;
     const double x = (-p + std::sqrt(p * p + 4.0 * b * b * q * r)) / (2.0 * b * b);
     EXPECT_NEAR(s.X(0, 0), x, 1e-13 * x) << "a = " << a;
@@ -265,21 +265,21 @@ TEST(RiccatiErrors, NotStabilizableIsRejected) {
   MatrixXd A(2, 2), B(2, 1);
   A << 1, 0, 0, -1;  // the unstable mode 1 is not reached by B
   B << 0, 1;
-  const std::string msg = message_of([&] { control::solve_care(A, B, MatrixXd::Identity(2, 2), scalar(1.0)); });
+  const std::string msg = riccati_message_of([&] { control::solve_care(A, B, MatrixXd::Identity(2, 2), riccati_scalar(1.0)); });
   EXPECT_NE(msg.find("not stabilizable"), std::string::npos) << msg;
-  EXPECT_THROW(control::solve_care(A, B, MatrixXd::Identity(2, 2), scalar(1.0)), std::invalid_argument);
+  EXPECT_THROW(control::solve_care(A, B, MatrixXd::Identity(2, 2), riccati_scalar(1.0)), std::invalid_argument);
   MatrixXd Ad(2, 2);
   Ad << 1.5, 0, 0, 0.5;
-  EXPECT_THROW(control::solve_dare(Ad, B, MatrixXd::Identity(2, 2), scalar(1.0)), std::invalid_argument);
+  EXPECT_THROW(control::solve_dare(Ad, B, MatrixXd::Identity(2, 2), riccati_scalar(1.0)), std::invalid_argument);
   // The same modes are fine when the unstable one is controlled.
   MatrixXd B2(2, 1);
   B2 << 1, 0;
-  EXPECT_NO_THROW(control::solve_care(A, B2, MatrixXd::Identity(2, 2), scalar(1.0)));
-  EXPECT_NO_THROW(control::solve_dare(Ad, B2, MatrixXd::Identity(2, 2), scalar(1.0)));
+  EXPECT_NO_THROW(control::solve_care(A, B2, MatrixXd::Identity(2, 2), riccati_scalar(1.0)));
+  EXPECT_NO_THROW(control::solve_dare(Ad, B2, MatrixXd::Identity(2, 2), riccati_scalar(1.0)));
   // Marginal modes count: an uncontrolled integrator is not stabilizable.
   MatrixXd Ai = MatrixXd::Zero(2, 2);
   Ai(1, 1) = -1.0;
-  EXPECT_THROW(control::solve_care(Ai, B, MatrixXd::Identity(2, 2), scalar(1.0)), std::invalid_argument);
+  EXPECT_THROW(control::solve_care(Ai, B, MatrixXd::Identity(2, 2), riccati_scalar(1.0)), std::invalid_argument);
 }
 
 TEST(RiccatiErrors, RNotPositiveDefiniteIsRejected) {
@@ -290,13 +290,13 @@ TEST(RiccatiErrors, RNotPositiveDefiniteIsRejected) {
   R_indef << 1, 2, 2, 1;  // eigenvalues 3, -1
   R_asym << 1, 0.5, 0, 1;
   for (const MatrixXd& R : {MatrixXd(MatrixXd::Zero(2, 2)), MatrixXd(-MatrixXd::Identity(2, 2)), R_indef}) {
-    const std::string msg = message_of([&] { control::solve_care(A, B, MatrixXd::Identity(2, 2), R); });
+    const std::string msg = riccati_message_of([&] { control::solve_care(A, B, MatrixXd::Identity(2, 2), R); });
     EXPECT_NE(msg.find("R must be positive definite"), std::string::npos) << msg;
     EXPECT_THROW(control::solve_dare(A, B, MatrixXd::Identity(2, 2), R), std::invalid_argument);
     EXPECT_THROW(control::riccati_recursion(A, B, MatrixXd::Identity(2, 2), R, MatrixXd::Identity(2, 2), 3),
                  std::invalid_argument);
   }
-  const std::string msg = message_of([&] { control::solve_care(A, B, MatrixXd::Identity(2, 2), R_asym); });
+  const std::string msg = riccati_message_of([&] { control::solve_care(A, B, MatrixXd::Identity(2, 2), R_asym); });
   EXPECT_NE(msg.find("R must be symmetric"), std::string::npos) << msg;
 }
 
@@ -306,19 +306,19 @@ TEST(RiccatiErrors, BadQSizesAndValuesAreRejected) {
   B << 0, 1;
   Q_neg << 1, 0, 0, -0.1;
   const MatrixXd I2 = MatrixXd::Identity(2, 2);
-  EXPECT_NE(message_of([&] { control::solve_care(A, B, Q_neg, scalar(1)); }).find("Q must be positive semidefinite"),
+  EXPECT_NE(riccati_message_of([&] { control::solve_care(A, B, Q_neg, riccati_scalar(1)); }).find("Q must be positive semidefinite"),
             std::string::npos);
-  EXPECT_NE(message_of([&] { control::solve_care(A, B, MatrixXd::Identity(3, 3), scalar(1)); }).find("Q is 3x3"),
+  EXPECT_NE(riccati_message_of([&] { control::solve_care(A, B, MatrixXd::Identity(3, 3), riccati_scalar(1)); }).find("Q is 3x3"),
             std::string::npos);
-  EXPECT_NE(message_of([&] { control::solve_care(A, B, I2, I2); }).find("R is 2x2"), std::string::npos);
-  EXPECT_NE(message_of([&] { control::solve_dare(MatrixXd::Zero(2, 3), B, I2, scalar(1)); }).find("A is 2x3"),
+  EXPECT_NE(riccati_message_of([&] { control::solve_care(A, B, I2, I2); }).find("R is 2x2"), std::string::npos);
+  EXPECT_NE(riccati_message_of([&] { control::solve_dare(MatrixXd::Zero(2, 3), B, I2, riccati_scalar(1)); }).find("A is 2x3"),
             std::string::npos);
   MatrixXd A_nan = A;
   A_nan(0, 1) = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_NE(message_of([&] { control::solve_dare(A_nan, B, I2, scalar(1)); }).find("A has a non-finite"),
+  EXPECT_NE(riccati_message_of([&] { control::solve_dare(A_nan, B, I2, riccati_scalar(1)); }).find("A has a non-finite"),
             std::string::npos);
-  EXPECT_THROW(control::riccati_recursion(A, B, I2, scalar(1), I2, 0), std::invalid_argument);
-  EXPECT_THROW(control::riccati_recursion(A, B, I2, scalar(1), Q_neg, 5), std::invalid_argument);
+  EXPECT_THROW(control::riccati_recursion(A, B, I2, riccati_scalar(1), I2, 0), std::invalid_argument);
+  EXPECT_THROW(control::riccati_recursion(A, B, I2, riccati_scalar(1), Q_neg, 5), std::invalid_argument);
 }
 
 TEST(RiccatiErrors, UnobservableImaginaryAxisModeHasNoStabilizingSolution) {
@@ -327,11 +327,11 @@ TEST(RiccatiErrors, UnobservableImaginaryAxisModeHasNoStabilizingSolution) {
   MatrixXd A(2, 2), B(2, 1);
   A << 0, 1, 0, 0;
   B << 0, 1;
-  const std::string msg = message_of([&] { control::solve_care(A, B, MatrixXd::Zero(2, 2), scalar(1.0)); });
+  const std::string msg = riccati_message_of([&] { control::solve_care(A, B, MatrixXd::Zero(2, 2), riccati_scalar(1.0)); });
   EXPECT_NE(msg.find("imaginary axis"), std::string::npos) << msg;
-  EXPECT_THROW(control::solve_care(A, B, MatrixXd::Zero(2, 2), scalar(1.0)), std::runtime_error);
+  EXPECT_THROW(control::solve_care(A, B, MatrixXd::Zero(2, 2), riccati_scalar(1.0)), std::runtime_error);
   // Discrete: x_{k+1} = x_k + u_k with q = 0: X = 0, closed loop 1 (on the unit circle).
-  EXPECT_THROW(control::solve_dare(scalar(1.0), scalar(1.0), scalar(0.0), scalar(1.0)), std::runtime_error);
+  EXPECT_THROW(control::solve_dare(riccati_scalar(1.0), riccati_scalar(1.0), riccati_scalar(0.0), riccati_scalar(1.0)), std::runtime_error);
 }
 
 }  // namespace

@@ -39,7 +39,7 @@ constexpr double kPi = std::numbers::pi;
 const Polynomial kN{1.0};
 const Polynomial kDelta{1.0, 3.0, 2.0, 0.0};  // s(s+1)(s+2)
 
-control::StateSpace f4c_longitudinal() {
+control::StateSpace locus_f4c_longitudinal() {
   return control::make_state_space(f4c::longitudinal_A(), f4c::longitudinal_B(), f4c::longitudinal_states(),
                                    {"delta_e", "thrust"});
 }
@@ -177,7 +177,7 @@ TEST(RootLocus, BranchesEndAtZerosAndCentroidWithZero) {
 
 TEST(RootLocus, StateSpaceEigenvaluesMatchCharacteristicPolynomialRoots) {
   // Second method (thesis 5.2.2): closed-loop poles = roots of Delta(s) + K N(s).
-  const control::StateSpace sys = f4c_longitudinal();
+  const control::StateSpace sys = locus_f4c_longitudinal();
   const control::RootLocus rl = control::root_locus(sys, "theta", "delta_e", -0.5, 0.5);
   ASSERT_EQ(rl.branches(), 4);
   for (std::size_t i = 0; i < rl.gains.size(); i += 7) {
@@ -208,7 +208,7 @@ TEST(RootLocus, StateSpaceEigenvaluesMatchCharacteristicPolynomialRoots) {
 TEST(RootLocus, ThesisF4CPitchLocusRulesHold) {
   // theta/delta_e = N/Delta with deg N = 2: two branches end at the zeros of N, q = 2 asymptotes
   // vertical through the centroid.  With our elevator sign (m_de < 0) the stabilizing branch is K < 0.
-  const control::StateSpace sys = f4c_longitudinal();
+  const control::StateSpace sys = locus_f4c_longitudinal();
   const control::RootLocus rl = control::root_locus(sys, "theta", "delta_e", -1000.0, 0.0);
   const control::RootLocusRules r = control::root_locus_rules(rl.numerator, rl.denominator, false);
   EXPECT_EQ(r.branches, 4);
@@ -245,7 +245,7 @@ TEST(RootLocus, ThesisF4CLateralHeadingLoop) {
 }
 
 TEST(GainDesign, ThesisPhugoidDampingLandsNearKTheta0p1) {
-  const control::StateSpace sys = f4c_longitudinal();
+  const control::StateSpace sys = locus_f4c_longitudinal();
   const control::GainDesign d =
       control::design_gain_for_damping(sys, "theta", "delta_e", "phugoid", 0.49, -0.5, 0.0, f4c::kV0_m_s);
   ASSERT_TRUE(d.found) << d.report;
@@ -276,7 +276,7 @@ TEST(GainDesign, ThesisPhugoidDampingLandsNearKTheta0p1) {
 }
 
 TEST(GainDesign, MaxMinDampingAgainstBruteForce) {
-  const control::StateSpace sys = f4c_longitudinal();
+  const control::StateSpace sys = locus_f4c_longitudinal();
   const control::GainDesign d = control::design_gain_max_min_damping(sys, "theta", "delta_e", -0.5, 0.5, f4c::kV0_m_s);
   double best = -2.0, kbest = 0.0;
   for (int i = 0; i <= 4000; ++i) {
@@ -424,7 +424,7 @@ TEST(RootLocus, ErrorsAreClear) {
   // deg N = deg Delta: at K = -1 the s^1 coefficient of (s + 1) + K s vanishes.
   EXPECT_THROW(control::root_locus(Polynomial{1, 0}, Polynomial{1, 1}, std::vector<double>{-2.0, -1.0, 0.0}),
                std::domain_error);
-  const control::StateSpace sys = f4c_longitudinal();
+  const control::StateSpace sys = locus_f4c_longitudinal();
   EXPECT_THROW(control::design_gain_for_damping(sys, "theta", "delta_e", "phugoid", 1.5, -1, 0, f4c::kV0_m_s),
                std::invalid_argument);
 }

@@ -2,6 +2,7 @@
 // command composition (control/controller.h), and the controller factory
 // (control/controller_factory.h), on the F-4C of worlds/aircraft/f4c.yaml.
 #include "control/sas.h"
+#include "tests/test_constants.h"
 
 #include <gtest/gtest.h>
 
@@ -19,7 +20,6 @@
 namespace {
 
 using test_f4c::f4c;
-constexpr double kDeg = M_PI / 180.0;
 
 control::SignalFrame frame_with(control::Signal s, double value) {
   control::SignalFrame f;

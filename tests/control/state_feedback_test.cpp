@@ -1,6 +1,7 @@
 // Tests of state feedback and the LQR designed at the trim (control/state_feedback.h),
 // flown through the per-step chain on the linear and native engines (F-4C).
 #include "control/state_feedback.h"
+#include "tests/test_constants.h"
 
 #include <gtest/gtest.h>
 
@@ -17,7 +18,6 @@ namespace {
 
 using test_f4c::context;
 using test_f4c::f4c;
-constexpr double kDeg = M_PI / 180.0;
 
 aero::ControllerSpec longitudinal_lqr() {
   aero::ControllerSpec s;

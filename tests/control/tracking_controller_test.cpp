@@ -2,6 +2,7 @@
 // the reference schedule, the linear engine against the discrete closed loop of
 // the design model, and the nonlinear F-4C following a bank reference.
 #include "control/tracking_controller.h"
+#include "tests/test_constants.h"
 
 #include <gtest/gtest.h>
 
@@ -17,7 +18,6 @@ namespace {
 
 using test_f4c::context;
 using test_f4c::f4c;
-constexpr double kDeg = M_PI / 180.0;
 
 aero::ControllerSpec attitude_tracker() {
   aero::ControllerSpec s;

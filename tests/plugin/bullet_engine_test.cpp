@@ -15,6 +15,7 @@
 // Each measured value is written next to its assertion; tolerances are set a
 // little above it.
 #include "plugin/bullet_engine.h"
+#include "tests/test_constants.h"
 
 #include <gtest/gtest.h>
 
@@ -33,7 +34,6 @@
 
 namespace {
 
-const std::string kWorlds = AEROBULLET_SOURCE_DIR "/worlds";
 
 aero::Scenario from_yaml(const std::string& text) {
   return aero::load_scenario_from_string(text, "bullet_engine_test.yaml", kWorlds);

@@ -11,13 +11,13 @@
 #include <set>
 
 #include "aero/rotation.h"
+#include "tests/test_constants.h"
 #include "plugin/camera_renderer.h"
 #include "plugin/ground_texture.h"
 #include "plugin/image_noise.h"
 
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
 
 // Bilinear sample of a periodic tile (side n) at tile coordinates (x, y).
 double sample_wrapped(const cv::Mat& tile, double x, double y) {

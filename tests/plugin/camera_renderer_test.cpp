@@ -11,12 +11,12 @@
 #include <cmath>
 
 #include "aero/rotation.h"
+#include "tests/test_constants.h"
 #include "plugin/camera_renderer.h"
 #include "plugin/camera_setup.h"
 
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
 
 aero::RigidBodyState level_at(double north, double east, double alt, double phi = 0, double theta = 0, double psi = 0) {
   aero::RigidBodyState s;

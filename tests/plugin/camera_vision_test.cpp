@@ -10,12 +10,12 @@
 #include <cmath>
 
 #include "aero/rotation.h"
+#include "tests/test_constants.h"
 #include "aero/scenario_loader.h"
 #include "plugin/scenario_runner.h"
 
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
 
 control::FlightLog fly(const std::string& world) {
   const aero::Scenario s = aero::load_scenario(AEROBULLET_SOURCE_DIR "/worlds/" + world);

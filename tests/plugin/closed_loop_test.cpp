@@ -7,14 +7,14 @@
 #include <cmath>
 
 #include "aero/linearize.h"
+#include "tests/test_constants.h"
 #include "aero/scenario_loader.h"
 #include "plugin/scenario_runner.h"
 
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
 
-control::FlightLog fly(const std::string& world, aero::EngineKind engine) {
+control::FlightLog fly_closed_loop(const std::string& world, aero::EngineKind engine) {
   const aero::Scenario s = aero::load_scenario(AEROBULLET_SOURCE_DIR "/worlds/" + world);
   plugin::RunOverrides o;
   o.engine = engine;
@@ -38,9 +38,9 @@ double max_angle_diff(const control::FlightLog& a, const control::FlightLog& b, 
 // linear model within 0.5 deg (measured 0.22 deg: 20 deg is not small), and the
 // bank recovered to under 1 deg within 5 s on every engine.
 TEST(ClosedLoop, LqrUpsetRecoveryAgreesAcrossEngines) {
-  const control::FlightLog bullet = fly("f4c_lqr_upset.yaml", aero::EngineKind::Bullet);
-  const control::FlightLog native = fly("f4c_lqr_upset.yaml", aero::EngineKind::Native);
-  const control::FlightLog linear = fly("f4c_lqr_upset.yaml", aero::EngineKind::Linear);
+  const control::FlightLog bullet = fly_closed_loop("f4c_lqr_upset.yaml", aero::EngineKind::Bullet);
+  const control::FlightLog native = fly_closed_loop("f4c_lqr_upset.yaml", aero::EngineKind::Native);
+  const control::FlightLog linear = fly_closed_loop("f4c_lqr_upset.yaml", aero::EngineKind::Linear);
   EXPECT_LT(max_angle_diff(bullet, native, 7), 0.1 * kDeg);
   EXPECT_LT(max_angle_diff(linear, native, 7), 0.5 * kDeg);
   for (const control::FlightLog* log : {&bullet, &native, &linear}) {
@@ -59,9 +59,9 @@ TEST(ClosedLoop, LqrUpsetRecoveryAgreesAcrossEngines) {
 // 0.39 deg (a slow real speed mode left by the loop; measured), so under 0.5 deg
 // and 2.5x less; Bullet and native agree within 0.02 deg.
 TEST(ClosedLoop, PitchAttitudeSasDampsThePhugoidInBullet) {
-  const control::FlightLog sas = fly("f4c_pitch_sas.yaml", aero::EngineKind::Bullet);
-  const control::FlightLog open = fly("f4c_step_and_recovery.yaml", aero::EngineKind::Bullet);
-  const control::FlightLog native = fly("f4c_pitch_sas.yaml", aero::EngineKind::Native);
+  const control::FlightLog sas = fly_closed_loop("f4c_pitch_sas.yaml", aero::EngineKind::Bullet);
+  const control::FlightLog open = fly_closed_loop("f4c_step_and_recovery.yaml", aero::EngineKind::Bullet);
+  const control::FlightLog native = fly_closed_loop("f4c_pitch_sas.yaml", aero::EngineKind::Native);
   const double theta0 = aero::euler_state_of(sas.samples.front().state)(6);
   const auto late = [&](const control::FlightLog& l) {
     double m = 0;
@@ -79,8 +79,8 @@ TEST(ClosedLoop, PitchAttitudeSasDampsThePhugoidInBullet) {
 // within 0.1 deg from 5 s to 40 s and the aircraft is wings level again by 45 s, on
 // Bullet and native; the engines agree within 0.02 deg of bank (measured 0.004).
 TEST(ClosedLoop, LqTrackerFollowsTheBankReferenceInBullet) {
-  const control::FlightLog bullet = fly("f4c_lq_tracker.yaml", aero::EngineKind::Bullet);
-  const control::FlightLog native = fly("f4c_lq_tracker.yaml", aero::EngineKind::Native);
+  const control::FlightLog bullet = fly_closed_loop("f4c_lq_tracker.yaml", aero::EngineKind::Bullet);
+  const control::FlightLog native = fly_closed_loop("f4c_lq_tracker.yaml", aero::EngineKind::Native);
   EXPECT_LT(max_angle_diff(bullet, native, 7), 0.02 * kDeg);
   for (const auto& s : bullet.samples) {
     const double phi = aero::euler_state_of(s.state)(7);

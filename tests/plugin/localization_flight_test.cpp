@@ -20,6 +20,7 @@
 #include <iostream>
 
 #include "aero/linearize.h"
+#include "tests/test_constants.h"
 #include "aero/scenario_loader.h"
 #include "control/localization/desired_dynamics.h"
 #include "control/localization/localization_flight_controller.h"
@@ -29,7 +30,6 @@ namespace {
 
 using control::localization::DesiredDynamics;
 using control::localization::LocalizationFlightController;
-constexpr double kDeg = M_PI / 180.0;
 
 struct Flight {
   control::FlightLog log;
@@ -37,7 +37,7 @@ struct Flight {
   std::string design;
 };
 
-Flight fly(const std::string& world, aero::EngineKind engine,
+Flight fly_localization(const std::string& world, aero::EngineKind engine,
            aero::LocalizationDerivatives derivatives = aero::LocalizationDerivatives::Filters,
            aero::LocalizationSignals signals = aero::LocalizationSignals::Paper, double duration_s = 0.0) {
   aero::Scenario s = aero::load_scenario(AEROBULLET_SOURCE_DIR "/worlds/" + world);
@@ -125,8 +125,8 @@ double max_diff(const Flight& a, const Flight& b) {
 }
 
 TEST(LocalizationFlight, ManoeuvreFollowsTheDesiredDynamicsOnBulletAndNative) {
-  const Flight bullet = fly("f4c_localization_manoeuvre.yaml", aero::EngineKind::Bullet);
-  const Flight native = fly("f4c_localization_manoeuvre.yaml", aero::EngineKind::Native);
+  const Flight bullet = fly_localization("f4c_localization_manoeuvre.yaml", aero::EngineKind::Bullet);
+  const Flight native = fly_localization("f4c_localization_manoeuvre.yaml", aero::EngineKind::Native);
   std::cout << "design:\n" << native.design;
   for (const Flight* f : {&bullet, &native}) {
     const Eigen::Vector3d d15 = deviation(*f, false), dlim = deviation(*f, true);
@@ -163,15 +163,15 @@ TEST(LocalizationFlight, ManoeuvreFollowsTheDesiredDynamicsOnBulletAndNative) {
 
 TEST(LocalizationFlight, ExactDerivativesAndConsistentSignalsTrackFifteen) {
   for (auto sig : {aero::LocalizationSignals::Paper, aero::LocalizationSignals::Consistent}) {
-    const Flight filt = fly("f4c_localization_manoeuvre.yaml", aero::EngineKind::Native,
+    const Flight filt = fly_localization("f4c_localization_manoeuvre.yaml", aero::EngineKind::Native,
                             aero::LocalizationDerivatives::Filters, sig);
     const Eigen::Vector3d d = deviation(filt, false);
     std::cout << (sig == aero::LocalizationSignals::Paper ? "paper" : "consistent")
               << " filters: max |angle - (15)| = (" << d.transpose() / kDeg << ") deg\n";
   }
-  const Flight exact = fly("f4c_localization_manoeuvre.yaml", aero::EngineKind::Native,
+  const Flight exact = fly_localization("f4c_localization_manoeuvre.yaml", aero::EngineKind::Native,
                            aero::LocalizationDerivatives::Exact);
-  const Flight filt = fly("f4c_localization_manoeuvre.yaml", aero::EngineKind::Native);
+  const Flight filt = fly_localization("f4c_localization_manoeuvre.yaml", aero::EngineKind::Native);
   const Eigen::Vector3d de = deviation(exact, false), df = deviation(filt, false);
   const double re = realization_error(exact, 1, 2.0, 20.0, 30 * kDeg);
   const double rf = realization_error(filt, 1, 2.0, 20.0, 30 * kDeg);
@@ -187,7 +187,7 @@ TEST(LocalizationFlight, ExactDerivativesAndConsistentSignalsTrackFifteen) {
 
 TEST(LocalizationFlight, UpsetRecoveryAndSteadyError) {
   for (auto engine : {aero::EngineKind::Bullet, aero::EngineKind::Native}) {
-    const Flight f = fly("f4c_localization_upset.yaml", engine, aero::LocalizationDerivatives::Filters,
+    const Flight f = fly_localization("f4c_localization_upset.yaml", engine, aero::LocalizationDerivatives::Filters,
                          aero::LocalizationSignals::Paper, 80.0);
     Eigen::Vector3d late = Eigen::Vector3d::Zero();
     for (const auto& s : f.log.samples) {

@@ -25,6 +25,7 @@
 #include <map>
 
 #include "aero/linearize.h"
+#include "tests/test_constants.h"
 #include "aero/scenario_loader.h"
 #include "control/localization/desired_dynamics.h"
 #include "control/localization/euler_kinematics.h"
@@ -36,10 +37,9 @@
 namespace {
 
 using namespace control::localization;
-constexpr double kDeg = M_PI / 180.0;
 constexpr double kDeltaMax = 0.0174;  // |Delta^s|max of the paper's section 3.11
 
-struct Flight {
+struct RobustnessFlight {
   control::FlightLog log;
   FlightControllerConfig config;
   std::vector<double> t;
@@ -53,14 +53,14 @@ aero::LocalizationSpec& loc(aero::Scenario& s) {
   throw std::runtime_error("no localization controller");
 }
 
-Flight fly(const std::string& world, const std::function<void(aero::Scenario&)>& edit,
+RobustnessFlight fly_robustness(const std::string& world, const std::function<void(aero::Scenario&)>& edit,
            aero::EngineKind engine = aero::EngineKind::Bullet, bool expect_ok = true) {
   aero::Scenario s = aero::load_scenario(AEROBULLET_SOURCE_DIR "/worlds/" + world);
   if (edit) edit(s);
   plugin::RunOverrides o;
   o.engine = engine;
   plugin::PreparedRun run = plugin::prepare_run(s, o);
-  Flight f;
+  RobustnessFlight f;
   f.log = plugin::run_prepared(run).front();
   if (expect_ok) {
     EXPECT_TRUE(f.log.status.ok) << f.log.status.reason;
@@ -87,7 +87,7 @@ Flight fly(const std::string& world, const std::function<void(aero::Scenario&)>&
 /// The response of (15) to the logged setpoints x0(t) of angle i from the trim at rest (RK4 on the
 /// linear ODE, 1 ms steps, x0 linear between log samples): the "closed-form" (15) response for a
 /// setpoint that is not piecewise constant.
-std::vector<double> desired_response(const Flight& f, int i) {
+std::vector<double> desired_response(const RobustnessFlight& f, int i) {
   const DesiredDynamics dd = f.config.law.desired[i];
   std::vector<double> out{f.x0[i].front()};
   double x = f.x0[i].front(), v = 0.0;
@@ -123,7 +123,7 @@ struct Measures {
 };
 
 /// Segments: bank [15, 20), pitch [35, 40), heading [55, 60) (10-15 s = 2-3 tau after each step).
-Measures measure(const Flight& f) {
+Measures measure(const RobustnessFlight& f) {
   Measures m;
   const double seg[3][2] = {{35, 40}, {15, 20}, {55, 60}};  // theta, phi, psi
   for (int i = 0; i < 3; ++i) {
@@ -154,7 +154,7 @@ void print(const std::string& name, const Measures& m) {
               m.dev15(0) / kDeg, m.dev15(1) / kDeg, m.dev15(2) / kDeg, m.stable ? "yes" : "NO", m.late_rate);
 }
 
-double max_diff(const Flight& a, const Flight& b) {
+double robustness_max_diff(const RobustnessFlight& a, const RobustnessFlight& b) {
   double m = 0;
   EXPECT_EQ(a.t.size(), b.t.size());
   for (std::size_t k = 0; k < std::min(a.t.size(), b.t.size()); ++k) {
@@ -167,7 +167,7 @@ const char* kTurn = "f4c_localization_turn.yaml";
 
 TEST(LocalizationRobustness, CoordinatedTurnHeadingLetsTheBankReachItsSetpoint) {
   // The whole manoeuvre file (steps every 18-20 s), for the README table.
-  print("turn manoeuvre, bullet", measure(fly(kTurn, nullptr)));
+  print("turn manoeuvre, bullet", measure(fly_robustness(kTurn, nullptr)));
   // Bank 30 deg alone, held 88 s, heading following the turn vs held.
   auto bank = [](aero::LocalizationHeadingSetpoint h) {
     return [h](aero::Scenario& s) {
@@ -177,10 +177,10 @@ TEST(LocalizationRobustness, CoordinatedTurnHeadingLetsTheBankReachItsSetpoint) 
       s.simulation.steps = 9000;
     };
   };
-  const Flight bullet = fly(kTurn, bank(aero::LocalizationHeadingSetpoint::CoordinatedTurn));
-  const Flight native = fly(kTurn, bank(aero::LocalizationHeadingSetpoint::CoordinatedTurn), aero::EngineKind::Native);
-  const Flight hold = fly(kTurn, bank(aero::LocalizationHeadingSetpoint::Hold));
-  auto late = [](const Flight& f, int i, double t0) {
+  const RobustnessFlight bullet = fly_robustness(kTurn, bank(aero::LocalizationHeadingSetpoint::CoordinatedTurn));
+  const RobustnessFlight native = fly_robustness(kTurn, bank(aero::LocalizationHeadingSetpoint::CoordinatedTurn), aero::EngineKind::Native);
+  const RobustnessFlight hold = fly_robustness(kTurn, bank(aero::LocalizationHeadingSetpoint::Hold));
+  auto late = [](const RobustnessFlight& f, int i, double t0) {
     double m = 0, mean = 0;
     int n = 0;
     for (std::size_t k = 0; k < f.t.size(); ++k) {
@@ -195,7 +195,7 @@ TEST(LocalizationRobustness, CoordinatedTurnHeadingLetsTheBankReachItsSetpoint) 
   const double r = bullet.config.params.g_m_s2 * std::tan(30 * kDeg) / bullet.config.turn_V_ref_m_s;
   const double lag_expected = 2 * bullet.config.law.desired.psi.a * bullet.config.law.desired.psi.tau_s * r;
   const double lag = late(bullet, 2, 60.0).second;
-  const double bn = max_diff(bullet, native);
+  const double bn = robustness_max_diff(bullet, native);
   std::printf("bank 30 over [60, 90) s: max |phi0 - phi| bullet %.4f, native %.4f rad; heading held %.4f rad "
               "(bank %.2f deg)\nturn rate %.5f rad/s; heading lag %.4f rad vs 2 a tau r = %.4f rad; Bullet vs native "
               "%.3g deg\n",
@@ -213,7 +213,7 @@ TEST(LocalizationRobustness, ModelErrorsInMassInertiaAndControlDerivatives) {
   auto with = [](double m, double i, double c) {
     return [=](aero::Scenario& s) { loc(s).model_error = {m, i, c}; };
   };
-  const Flight nominal = fly(kTurn, nullptr);
+  const RobustnessFlight nominal = fly_robustness(kTurn, nullptr);
   struct Case { const char* name; double m, i, c; };
   const Case cases[] = {{"mass 1.2", 1.2, 1, 1},      {"mass 0.8", 0.8, 1, 1},        {"inertia 1.2", 1, 1.2, 1},
                         {"inertia 0.8", 1, 0.8, 1},   {"control derivatives 1.2", 1, 1, 1.2},
@@ -223,9 +223,9 @@ TEST(LocalizationRobustness, ModelErrorsInMassInertiaAndControlDerivatives) {
   const Measures mn = measure(nominal);
   print("nominal", mn);
   for (const Case& c : cases) {
-    const Flight f = fly(kTurn, with(c.m, c.i, c.c));
+    const RobustnessFlight f = fly_robustness(kTurn, with(c.m, c.i, c.c));
     const Measures m = measure(f);
-    const double diff = max_diff(f, nominal), gain = c.i / c.c;  // loop gain factor: K0 of (16) times i / c
+    const double diff = robustness_max_diff(f, nominal), gain = c.i / c.c;  // loop gain factor: K0 of (16) times i / c
     print(c.name, m);
     std::printf("   loop gain x%.3f, max |x - nominal| = %.3g rad\n", gain, diff);
     EXPECT_TRUE(f.log.status.ok) << c.name;  // bounded by the saturation (43) in every case
@@ -244,10 +244,10 @@ TEST(LocalizationRobustness, ModelErrorsInMassInertiaAndControlDerivatives) {
 }
 
 TEST(LocalizationRobustness, TurbulenceAndAngleNoise) {
-  const Flight nominal = fly(kTurn, nullptr);
+  const RobustnessFlight nominal = fly_robustness(kTurn, nullptr);
   print("nominal", measure(nominal));
   for (auto level : {aero::TurbulenceIntensity::Light, aero::TurbulenceIntensity::Moderate, aero::TurbulenceIntensity::Severe}) {
-    const Flight f = fly(kTurn, [level](aero::Scenario& s) {
+    const RobustnessFlight f = fly_robustness(kTurn, [level](aero::Scenario& s) {
       s.wind.turbulence.model = aero::TurbulenceModel::Dryden;
       s.wind.turbulence.spec = aero::TurbulenceSpec::Intensity;
       s.wind.turbulence.intensity = level;
@@ -269,7 +269,7 @@ TEST(LocalizationRobustness, TurbulenceAndAngleNoise) {
     }
   }
   for (double sigma_deg : {0.01, 0.05, 0.1, 0.2}) {
-    const Flight f = fly(
+    const RobustnessFlight f = fly_robustness(
         kTurn,
         [sigma_deg](aero::Scenario& s) {
           loc(s).measurement_noise.sigma_rad = Eigen::Vector3d::Constant(sigma_deg * kDeg);
@@ -285,7 +285,7 @@ TEST(LocalizationRobustness, TurbulenceAndAngleNoise) {
     // leaves the model's validity and the run guard stops the flight (measured at 26, 17, 9 s for
     // 0.05, 0.1, 0.2 deg).
     if (f.log.status.ok) {
-      std::printf("   max |x - nominal| = %.3g deg\n", max_diff(f, nominal) / kDeg);
+      std::printf("   max |x - nominal| = %.3g deg\n", robustness_max_diff(f, nominal) / kDeg);
     } else {
       std::printf("   stopped: %s\n", f.log.status.reason.c_str());
       EXPECT_NE(f.log.status.reason.find("validity"), std::string::npos) << f.log.status.reason;
@@ -296,7 +296,7 @@ TEST(LocalizationRobustness, TurbulenceAndAngleNoise) {
     EXPECT_FALSE(measure(f).stable);
   }
   // All at once with a LOWER loop gain (x0.67, the file's model error): measured stable.
-  const Flight all = fly("f4c_localization_robustness.yaml", nullptr);
+  const RobustnessFlight all = fly_robustness("f4c_localization_robustness.yaml", nullptr);
   const Measures ma = measure(all);
   print("robustness.yaml (all)", ma);
   EXPECT_TRUE(ma.stable);
@@ -314,7 +314,7 @@ TEST(LocalizationRobustness, RealizationErrorAndDecoupling) {
     for (double eps : {0.05, 0.05 / 3, 0.005}) {
       int im = 0;
       for (const Man& mn : mans) {
-        const Flight f = fly(kTurn, [&](aero::Scenario& s) {
+        const RobustnessFlight f = fly_robustness(kTurn, [&](aero::Scenario& s) {
           loc(s).setpoints = mn.sp;
           loc(s).derivatives = der;
           loc(s).transient_fraction = eps;

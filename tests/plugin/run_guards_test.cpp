@@ -11,6 +11,7 @@
 #include <string>
 
 #include "aero/aero_model_factory.h"
+#include "tests/test_constants.h"
 #include "aero/aircraft_loader.h"
 #include "aero/scenario_loader.h"
 #include "aero/trim.h"
@@ -21,8 +22,6 @@
 
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
-const std::string kWorlds = AEROBULLET_SOURCE_DIR "/worlds/";
 const aero::EngineKind kEngines[] = {aero::EngineKind::Bullet, aero::EngineKind::Native, aero::EngineKind::Linear};
 
 // A Navion scenario (coefficient model: alpha in [-10, 15] deg, |beta| <= 20 deg).
@@ -35,8 +34,8 @@ std::string navion(const std::string& trim, const std::string& inputs, double du
          (ground.empty() ? "" : "  world:\n    ground: " + ground + "\n");
 }
 
-control::FlightLog fly(const std::string& text, aero::EngineKind engine) {
-  const aero::Scenario s = aero::load_scenario_from_string(text, kWorlds + "guard_test.yaml", kWorlds);
+control::FlightLog fly_guarded(const std::string& text, aero::EngineKind engine) {
+  const aero::Scenario s = aero::load_scenario_from_string(text, kWorlds + "/guard_test.yaml", kWorlds);
   plugin::RunOverrides o;
   o.engine = engine;
   return plugin::run_scenario(s, o).front();
@@ -71,7 +70,7 @@ TEST(RunGuards, AlphaBeyondValidityStopsEveryEngine) {
   const std::string in = "      - {channel: delta_e, type: step, amplitude_deg: -15, t_start_s: 0.5}\n";
   double t_native = 0;
   for (aero::EngineKind e : {aero::EngineKind::Native, aero::EngineKind::Bullet, aero::EngineKind::Linear}) {
-    const control::FlightLog warn = fly(navion(trim, in, 4.0, "{on_validity: warn}"), e);
+    const control::FlightLog warn = fly_guarded(navion(trim, in, 4.0, "{on_validity: warn}"), e);
     ASSERT_TRUE(warn.status.ok) << warn.status.reason;
     const double t = first_time(warn, [](const control::FlightSample& s) { return s.air.alpha_rad > 15 * kDeg; });
     ASSERT_TRUE(std::isfinite(t)) << warn.engine << ": alpha never crossed";
@@ -79,7 +78,7 @@ TEST(RunGuards, AlphaBeyondValidityStopsEveryEngine) {
     EXPECT_NE(warn.warnings[0].find("alpha"), std::string::npos) << warn.warnings[0];
     EXPECT_NE(warn.warnings[0].find("above the model's validity alpha_max 15 deg"), std::string::npos)
         << warn.warnings[0];
-    const control::FlightLog stop = fly(navion(trim, in, 4.0, ""), e);  // on_validity: stop is the default
+    const control::FlightLog stop = fly_guarded(navion(trim, in, 4.0, ""), e);  // on_validity: stop is the default
     expect_stopped(stop, t, "above the model's validity alpha_max 15 deg");
     if (e == aero::EngineKind::Native) t_native = t;
     if (e == aero::EngineKind::Bullet) {
@@ -96,11 +95,11 @@ TEST(RunGuards, BetaBeyondValidityStopsEveryEngine) {
   const std::string trim = "{mode: level, speed_m_s: 53.6, altitude_m: 1000}";
   const std::string in = "      - {channel: delta_r, type: step, amplitude_deg: 28, t_start_s: 0.2}\n";
   for (aero::EngineKind e : kEngines) {
-    const control::FlightLog warn = fly(navion(trim, in, 6.0, "{on_validity: warn}"), e);
+    const control::FlightLog warn = fly_guarded(navion(trim, in, 6.0, "{on_validity: warn}"), e);
     ASSERT_TRUE(warn.status.ok) << warn.status.reason;
     const double t = first_time(warn, [](const control::FlightSample& s) { return std::abs(s.air.beta_rad) > 20 * kDeg; });
     ASSERT_TRUE(std::isfinite(t)) << warn.engine << ": beta never crossed";
-    expect_stopped(fly(navion(trim, in, 6.0, ""), e), t, "beyond the model's validity beta_max 20 deg");
+    expect_stopped(fly_guarded(navion(trim, in, 6.0, ""), e), t, "beyond the model's validity beta_max 20 deg");
   }
 }
 
@@ -112,11 +111,11 @@ TEST(RunGuards, AirspeedFloorStopsEveryEngine) {
   const std::string in = "      - {channel: thrust, type: step, amplitude_lb: -339, t_start_s: 0}\n";
   double t_native = 0;
   for (aero::EngineKind e : {aero::EngineKind::Native, aero::EngineKind::Bullet, aero::EngineKind::Linear}) {
-    const control::FlightLog free = fly(navion(trim, in, 20.0, "{min_airspeed_m_s: 0}"), e);
+    const control::FlightLog free = fly_guarded(navion(trim, in, 20.0, "{min_airspeed_m_s: 0}"), e);
     ASSERT_TRUE(free.status.ok) << free.status.reason;
     const double t = first_time(free, [](const control::FlightSample& s) { return s.air.V_m_s < 50.0; });
     ASSERT_TRUE(std::isfinite(t)) << free.engine;
-    expect_stopped(fly(navion(trim, in, 20.0, "{min_airspeed_m_s: 50}"), e), t, "below the floor min_airspeed_m_s = 50");
+    expect_stopped(fly_guarded(navion(trim, in, 20.0, "{min_airspeed_m_s: 50}"), e), t, "below the floor min_airspeed_m_s = 50");
     if (e == aero::EngineKind::Native) t_native = t;
     if (e != aero::EngineKind::Native) {
       EXPECT_NEAR(t, t_native, 0.5) << free.engine;
@@ -133,7 +132,7 @@ TEST(RunGuards, GroundContactStopsEveryEngine) {
   const double t_star = 20.0 / (53.6 * std::sin(3 * kDeg));
   const std::string trim = "{mode: climb, speed_m_s: 53.6, altitude_m: 20, gamma_deg: -3}";
   for (aero::EngineKind e : kEngines) {
-    const control::FlightLog log = fly(navion(trim, "      []\n", 10.0, "", "{enabled: true, altitude_m: 0}"), e);
+    const control::FlightLog log = fly_guarded(navion(trim, "      []\n", 10.0, "", "{enabled: true, altitude_m: 0}"), e);
     EXPECT_FALSE(log.status.ok);
     EXPECT_NE(log.status.reason.find("ground"), std::string::npos) << log.status.reason;
     EXPECT_NE(log.status.reason.find("navion: "), std::string::npos) << log.status.reason;
@@ -161,7 +160,7 @@ TEST(RunGuards, SaturationLongerThanAllowedStopsEveryEngine) {
   const std::string trim = "{mode: level, speed_m_s: 53.6, altitude_m: 1000}";
   const std::string in = "      - {channel: delta_e, type: step, amplitude_deg: -40, t_start_s: 0.5}\n";
   for (aero::EngineKind e : kEngines) {
-    const control::FlightLog log = fly(navion(trim, in, 3.0, "{max_saturation_s: 1, on_validity: warn}"), e);
+    const control::FlightLog log = fly_guarded(navion(trim, in, 3.0, "{max_saturation_s: 1, on_validity: warn}"), e);
     EXPECT_FALSE(log.status.ok) << log.engine;
     EXPECT_NEAR(log.status.t_s, 1.5, 1e-9) << log.engine << ": " << log.status.reason;
     for (const char* part : {"navion: ", "saturated", "delta_e", "beyond the min -25 deg", "since t = 0.5 s",
@@ -177,7 +176,7 @@ TEST(RunGuards, SaturationLongerThanAllowedStopsEveryEngine) {
 // ---- guards fed by the chain directly (no scenario can write a NaN) ----
 
 struct NavionChain {
-  aero::Aircraft aircraft = aero::load_aircraft(kWorlds + "aircraft/navion.yaml");
+  aero::Aircraft aircraft = aero::load_aircraft(kWorlds + "/aircraft/navion.yaml");
   std::shared_ptr<const aero::AeroModel> model = aero::make_aero_model(aircraft, aero::AeroModelKind::Coefficient, 9.80665);
   aero::SixDofParams params;
   aero::TrimResult trim;

@@ -20,15 +20,15 @@
 #include <iostream>
 
 #include "aero/rotation.h"
+#include "tests/test_constants.h"
 #include "aero/scenario_loader.h"
 #include "control/localization/localization_flight_controller.h"
 #include "plugin/scenario_runner.h"
 
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
 
-struct Flight {
+struct VisionFlight {
   control::FlightLog log;
   Eigen::Vector3d trim_angles;  // [phi, theta, psi]
   const control::localization::LocalizationFlightController* controller = nullptr;
@@ -37,7 +37,7 @@ struct Flight {
 
 aero::Scenario load(const std::string& world) { return aero::load_scenario(AEROBULLET_SOURCE_DIR "/worlds/" + world); }
 
-void fly(const aero::Scenario& s, Flight& r, double duration_s = 0.0) {
+void fly_vision(const aero::Scenario& s, VisionFlight& r, double duration_s = 0.0) {
   plugin::RunOverrides o;
   if (duration_s > 0.0) o.duration_s = duration_s;
   r.prepared = plugin::prepare_run(s, o);
@@ -49,7 +49,7 @@ void fly(const aero::Scenario& s, Flight& r, double duration_s = 0.0) {
   r.log = plugin::run_prepared(r.prepared).front();
 }
 
-int column(const control::FlightLog& log, const std::string& name) {
+int vision_column(const control::FlightLog& log, const std::string& name) {
   for (std::size_t i = 0; i < log.extra_columns.size(); ++i) {
     if (log.extra_columns[i] == name) return static_cast<int>(i);
   }
@@ -57,21 +57,21 @@ int column(const control::FlightLog& log, const std::string& name) {
   return 0;
 }
 
-Eigen::Vector3d angles(const control::FlightSample& s) {
+Eigen::Vector3d vision_angles(const control::FlightSample& s) {
   const aero::EulerAngles e = aero::euler_from_quaternion(s.state.q_NB);
   return {e.phi_rad, e.theta_rad, e.psi_rad};
 }
 
 TEST(VisionLocalization, CameraFedHoldMeetsTheTargetsAndStaysWithTheTruthFedTwin) {
   // The first 12 s of the 30-s files (the test's time budget; the README's figures are for 30 s).
-  Flight v, t;
-  fly(load("f4c_vision_localization_hold.yaml"), v, 12.0);
-  fly(load("f4c_vision_localization_hold_truth.yaml"), t, 12.0);
+  VisionFlight v, t;
+  fly_vision(load("f4c_vision_localization_hold.yaml"), v, 12.0);
+  fly_vision(load("f4c_vision_localization_hold_truth.yaml"), t, 12.0);
   ASSERT_TRUE(v.log.status.ok) << v.log.status.reason;
   ASSERT_TRUE(t.log.status.ok) << t.log.status.reason;
   ASSERT_NE(v.controller, nullptr);
   ASSERT_EQ(v.log.samples.size(), t.log.samples.size());
-  const int hv = column(v.log, "vision_heading_valid");
+  const int hv = vision_column(v.log, "vision_heading_valid");
 
   Eigen::Vector3d sum2 = Eigen::Vector3d::Zero(), worst_twin = Eigen::Vector3d::Zero();
   long n = 0, n_heading = 0;
@@ -84,7 +84,7 @@ TEST(VisionLocalization, CameraFedHoldMeetsTheTargetsAndStaysWithTheTruthFedTwin
       EXPECT_NEAR(sp.y(), v.trim_angles.y(), 1e-12);
       EXPECT_NEAR(std::remainder(sp.z() - v.trim_angles.z(), 2 * M_PI), 0.0, 1e-12);
     }
-    const Eigen::Vector3d x = angles(s);
+    const Eigen::Vector3d x = vision_angles(s);
     sum2.x() += std::pow(std::remainder(x.x() - sp.x(), 2 * M_PI), 2);
     sum2.y() += std::pow(x.y() - sp.y(), 2);
     ++n;
@@ -92,7 +92,7 @@ TEST(VisionLocalization, CameraFedHoldMeetsTheTargetsAndStaysWithTheTruthFedTwin
       sum2.z() += std::pow(std::remainder(x.z() - sp.z(), 2 * M_PI), 2);
       ++n_heading;
     }
-    const Eigen::Vector3d xt = angles(t.log.samples[k]);
+    const Eigen::Vector3d xt = vision_angles(t.log.samples[k]);
     worst_twin = worst_twin.cwiseMax(Eigen::Vector3d(std::abs(std::remainder(x.x() - xt.x(), 2 * M_PI)),
                                                      std::abs(x.y() - xt.y()),
                                                      std::abs(std::remainder(x.z() - xt.z(), 2 * M_PI))));
@@ -114,10 +114,10 @@ TEST(VisionLocalization, TheHeldDelayedEstimateDrivesTheSameLoopUnstable) {
   // The same scenario with between_frames: hold (the LQR scenarios' default), 10 s.
   aero::Scenario s = load("f4c_vision_localization_hold.yaml");
   s.aircraft.at(0).vision.between_frames = aero::VisionBetweenFrames::Hold;
-  Flight h;
-  fly(s, h, 10.0);
+  VisionFlight h;
+  fly_vision(s, h, 10.0);
   double worst_phi = 0.0;
-  for (const auto& x : h.log.samples) worst_phi = std::max(worst_phi, std::abs(angles(x).x()));
+  for (const auto& x : h.log.samples) worst_phi = std::max(worst_phi, std::abs(vision_angles(x).x()));
   std::cout << "held estimate: " << (h.log.status.ok ? "ran to the end" : h.log.status.reason) << "; largest |phi| "
             << worst_phi / kDeg << " deg\n";
   // Diverged: the truth-fed and the rate-aided flights stay within 0.1 deg of wings level.

@@ -2,6 +2,7 @@
 // Bullet world (U), checked with definitions, with gravity inside a real
 // btDiscreteDynamicsWorld, and with a known attitude.
 #include "plugin/world_frame.h"
+#include "tests/test_constants.h"
 
 #include "aero/aircraft.h"
 #include "aero/rotation.h"
@@ -20,12 +21,11 @@ namespace {
 using plugin::UpAxis;
 using plugin::WorldFrame;
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 Eigen::Vector3d E(const btVector3& v) { return plugin::as_eigen(v); }
 
 // F-4C inertia (thesis data, as given for aerobullet): kg m^2.
-aero::MassProperties f4c_mass() {
+aero::MassProperties frame_f4c_mass() {
   aero::MassProperties m;
   m.mass_kg = 17000.0;  // not used by these tests beyond being positive
   m.Ixx_kg_m2 = 33898.0;
@@ -140,7 +140,7 @@ TEST_P(WorldFrameBothAxes, RoundTripsAreExact) {
 
 TEST_P(WorldFrameBothAxes, OrientationRoundTrips) {
   const WorldFrame f(GetParam());
-  const Eigen::Quaterniond q_BP = plugin::principal_axes(f4c_mass()).q_BP;
+  const Eigen::Quaterniond q_BP = plugin::principal_axes(frame_f4c_mass()).q_BP;
   for (double phi : {-170.0, -30.0, 0.0, 45.0}) {
     for (double theta : {-89.0, -10.0, 0.0, 30.0, 80.0}) {
       for (double psi : {-179.0, 0.0, 90.0, 135.0}) {
@@ -221,7 +221,7 @@ TEST_P(WorldFrameBothAxes, KnownAttitudeBodyAxesInNed) {
   for (bool principal : {false, true}) {
     // Once with P = B, once with the F-4C principal axes (P != B).
     const Eigen::Quaterniond q_BP =
-        principal ? plugin::principal_axes(f4c_mass()).q_BP : Eigen::Quaterniond::Identity();
+        principal ? plugin::principal_axes(frame_f4c_mass()).q_BP : Eigen::Quaterniond::Identity();
     OneBodyWorld w(1.0, btVector3(0.1, 0.1, 0.1), f.world_transform(Eigen::Vector3d(1, 2, -3), q_NB, q_BP));
     // WHEN Bullet holds the body: its basis columns are the P axes in U.
     const btMatrix3x3& R_UP = w.body->getWorldTransform().getBasis();
@@ -245,13 +245,13 @@ TEST_P(WorldFrameBothAxes, BodyRatesKeepTheirSenseThroughBullet) {
   // Euler's equations give zero angular acceleration: torque-free steady spin),
   // no gravity.
   const WorldFrame f(GetParam());
-  const plugin::PrincipalAxes pa = plugin::principal_axes(f4c_mass());
+  const plugin::PrincipalAxes pa = plugin::principal_axes(frame_f4c_mass());
   const Eigen::Quaterniond q_NB0 = aero::quaternion_from_euler({10 * kDeg, 30 * kDeg, 90 * kDeg});
   const double rate = 0.5, dt = 1.0 / 240.0;
   const int n = 240;
   const Eigen::Vector3d axis_B = plugin::principal_to_body(pa, Eigen::Vector3d::UnitX());
   const Eigen::Vector3d w_B = rate * axis_B;
-  OneBodyWorld w(f4c_mass().mass_kg, plugin::bullet_local_inertia(pa), f.world_transform({0, 0, 0}, q_NB0, pa.q_BP));
+  OneBodyWorld w(frame_f4c_mass().mass_kg, plugin::bullet_local_inertia(pa), f.world_transform({0, 0, 0}, q_NB0, pa.q_BP));
   w.world.setGravity(btVector3(0, 0, 0));
   w.body->setAngularVelocity(f.body_to_world(w_B, q_NB0));
 

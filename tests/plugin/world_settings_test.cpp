@@ -21,7 +21,7 @@ using plugin::AeroWorld;
 using plugin::AircraftOptions;
 using plugin::UpAxis;
 
-constexpr double kG = 9.80665;
+constexpr double kG0 = 9.80665;
 
 using test_bullet::Bullet;
 
@@ -40,18 +40,18 @@ aero::MassProperties mass() {
 struct SpringDamper : plugin::WrenchProvider {
   plugin::Wrench wrench_B(double, double, const plugin::BodyState& x) override {
     plugin::Wrench w;
-    w.F_B_N = x.R_NB.transpose() * (-50.0 * x.p_N_m) + Eigen::Vector3d(0, 0, -1200.0 * kG);
+    w.F_B_N = x.R_NB.transpose() * (-50.0 * x.p_N_m) + Eigen::Vector3d(0, 0, -1200.0 * kG0);
     w.M_B_N_m = -300.0 * x.w_B_rad_s + Eigen::Vector3d(40.0, -25.0, 10.0);
     return w;
   }
 };
 
-std::vector<aero::RigidBodyState> fly(bool settings) {
+std::vector<aero::RigidBodyState> fly_with_settings(bool settings) {
   Bullet b;
   if (settings) {
     EXPECT_TRUE(plugin::apply_aircraft_world_settings(b.world));
   }
-  AeroWorld aw(b.world, UpAxis::Z, kG);
+  AeroWorld aw(b.world, UpAxis::Z, kG0);
   AircraftOptions o;
   o.motion_state = !settings;
   std::vector<int> ids;
@@ -71,7 +71,7 @@ std::vector<aero::RigidBodyState> fly(bool settings) {
 }
 
 TEST(WorldSettings, SameTrajectoriesBitForBitWithoutContacts) {
-  const std::vector<aero::RigidBodyState> ref = fly(false), tuned = fly(true);
+  const std::vector<aero::RigidBodyState> ref = fly_with_settings(false), tuned = fly_with_settings(true);
   ASSERT_EQ(ref.size(), tuned.size());
   for (size_t i = 0; i < ref.size(); ++i) {
     EXPECT_EQ(ref[i].p_N_m, tuned[i].p_N_m) << "aircraft " << i;
@@ -89,7 +89,7 @@ TEST(WorldSettings, SameTrajectoriesBitForBitWithoutContacts) {
 double settle(bool settings) {
   Bullet b;
   if (settings) plugin::apply_aircraft_world_settings(b.world);
-  b.world.setGravity(btVector3(0, 0, -kG));
+  b.world.setGravity(btVector3(0, 0, -kG0));
   btBoxShape ground_shape(btVector3(50, 50, 1));
   btRigidBody ground(0.0, nullptr, &ground_shape);
   ground.setWorldTransform(btTransform(btQuaternion::getIdentity(), btVector3(0, 0, -1)));

@@ -35,12 +35,12 @@ namespace fs = std::filesystem;
 
 const fs::path kCorpus = fs::path(AEROBULLET_SOURCE_DIR) / "tests" / "bad_inputs";
 
-struct Case {
+struct BadInputCase {
   std::string file, command, field, reason;
 };
 
-std::vector<Case> load_cases() {
-  std::vector<Case> cases;
+std::vector<BadInputCase> load_cases() {
+  std::vector<BadInputCase> cases;
   const YAML::Node doc = YAML::LoadFile((kCorpus / "expected.yaml").string());
   for (const auto& n : doc) {
     cases.push_back({n["file"].as<std::string>(), n["command"].as<std::string>(), n["field"].as<std::string>(),
@@ -49,7 +49,7 @@ std::vector<Case> load_cases() {
   return cases;
 }
 
-std::vector<std::string> args_of(const Case& c, const fs::path& out_dir) {
+std::vector<std::string> args_of(const BadInputCase& c, const fs::path& out_dir) {
   const std::string path = (kCorpus / c.file).string();
   if (c.command == "simulate") return {"simulate", path, "--out", (out_dir / "run.csv").string()};
   return {c.command, path};
@@ -64,7 +64,7 @@ fs::path fresh_dir(const std::string& name) {
 
 // Every file of the corpus folders is listed, and every listed file exists.
 TEST(BadInputs, CorpusIsCompleteAndLargeEnough) {
-  const std::vector<Case> cases = load_cases();
+  const std::vector<BadInputCase> cases = load_cases();
   std::set<std::string> listed;
   for (const auto& c : cases) {
     EXPECT_TRUE(listed.insert(c.file).second) << c.file << " listed twice";
@@ -82,7 +82,7 @@ TEST(BadInputs, CorpusIsCompleteAndLargeEnough) {
 
 // The message names the file, the field and the reason; status non-zero; one line; no output.
 TEST(BadInputs, EveryFileFailsWithItsFieldAndReason) {
-  const std::vector<Case> cases = load_cases();
+  const std::vector<BadInputCase> cases = load_cases();
   const fs::path out_dir = fresh_dir("inproc");
   const auto t0 = std::chrono::steady_clock::now();
   for (const auto& c : cases) {
@@ -109,7 +109,7 @@ TEST(BadInputs, EveryFileFailsWithItsFieldAndReason) {
 // rest (a process per file costs ~0.1 s on the shared machine; in-process above
 // covers them all).
 TEST(BadInputs, TheBinaryExitsWithAStatusNeverASignal) {
-  const std::vector<Case> cases = load_cases();
+  const std::vector<BadInputCase> cases = load_cases();
   const fs::path dir = fresh_dir("binary");
   const auto t0 = std::chrono::steady_clock::now();
   std::size_t index = 0, run = 0;

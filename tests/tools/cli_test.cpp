@@ -2,6 +2,7 @@
 // against the library it wraps (second path to the same number), and that
 // every failure gives a non-zero status and a one-line reason.
 #include "cli_in_process.h"
+#include "tests/test_constants.h"
 #include "tools/cli.h"
 
 #include <gtest/gtest.h>
@@ -18,7 +19,6 @@ namespace {
 
 CliRun run(std::vector<std::string> args) { return run_cli_in_process(std::move(args)); }
 
-const std::string kF4c = AEROBULLET_SOURCE_DIR "/worlds/aircraft/f4c.yaml";
 const std::string kNavion = AEROBULLET_SOURCE_DIR "/worlds/aircraft/navion.yaml";
 
 TEST(Cli, AtmosphereJsonMatchesTheLibrary) {

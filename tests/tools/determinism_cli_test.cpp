@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "cli_in_process.h"
+#include "tests/test_constants.h"
 #include "test_files.h"
 #include "tools/flight_csv.h"
 
@@ -30,7 +31,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kWorlds = AEROBULLET_SOURCE_DIR "/worlds";
 
 using test_files::read;
 using test_files::write;

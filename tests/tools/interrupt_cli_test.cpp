@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "cli_in_process.h"
+#include "tests/test_constants.h"
 #include "test_files.h"
 #include "tools/atomic_file.h"
 #include "tools/flight_csv.h"
@@ -37,7 +38,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kWorlds = AEROBULLET_SOURCE_DIR "/worlds";
 const std::string kOneHour = kWorlds + "/f4c_one_hour_sas.yaml";
 
 using test_files::joined;

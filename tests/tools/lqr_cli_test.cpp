@@ -5,6 +5,7 @@
 // form against control::lqr on the library's own linearization, and the
 // messages for bad files.
 #include "aero/eigen_dense.h"
+#include "tests/test_constants.h"
 
 #include "cli_in_process.h"
 
@@ -27,7 +28,6 @@
 namespace {
 
 const std::string kSystems = AEROBULLET_SOURCE_DIR "/worlds/systems/";
-const std::string kF4c = AEROBULLET_SOURCE_DIR "/worlds/aircraft/f4c.yaml";
 
 Eigen::MatrixXd matrix(const nlohmann::json& rows) {
   Eigen::MatrixXd M(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(rows[0].size()));

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "aero/aircraft_loader.h"
+#include "tests/test_constants.h"
 #include "aero/linearize.h"
 #include "aero/perturbation_model.h"
 #include "aero/trim.h"
@@ -18,7 +19,6 @@
 
 namespace {
 
-const std::string kF4c = AEROBULLET_SOURCE_DIR "/worlds/aircraft/f4c.yaml";
 
 std::complex<double> mode_eigenvalue(const nlohmann::json& j, const std::string& name) {
   for (const auto& m : j["modes"]) {

@@ -16,6 +16,7 @@
 #include <sstream>
 
 #include "aero/scenario_loader.h"
+#include "tests/tools/test_files.h"
 #include "cli_in_process.h"
 #include "plugin/camera_recorder.h"
 #include "plugin/scenario_runner.h"
@@ -43,12 +44,7 @@ std::string scenario_text() {
          "simulation: {duration_s: 2, dt_s: 0.01, engine: bullet}\n";
 }
 
-std::string read(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test_files::read;
 
 TEST(RenderCli, WritesThePngTheLibraryRenders) {
   const fs::path d = temp_dir();

@@ -4,6 +4,7 @@
 // of the thesis's characteristic polynomial Delta + K N, thesis 5.2.2), the
 // designed gain against the damping it promises, and the option errors.
 #include "cli_in_process.h"
+#include "tests/test_constants.h"
 
 #include <gtest/gtest.h>
 
@@ -28,7 +29,6 @@ namespace {
 
 using cd = std::complex<double>;
 
-const std::string kF4c = AEROBULLET_SOURCE_DIR "/worlds/aircraft/f4c.yaml";
 
 // The F-4C linearized at its reference condition, computed here without the CLI.
 struct F4cModels {

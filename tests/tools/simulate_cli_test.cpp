@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "aero/scenario_loader.h"
+#include "tests/test_constants.h"
 #include "plugin/scenario_runner.h"
 #include "cli_in_process.h"
 #include "test_files.h"
@@ -31,7 +32,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kWorlds = AEROBULLET_SOURCE_DIR "/worlds";
 const std::string kRecovery = kWorlds + "/f4c_step_and_recovery.yaml";
 
 CliRun cli(std::vector<std::string> args) { return run_cli_in_process(std::move(args)); }

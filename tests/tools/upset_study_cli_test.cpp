@@ -17,6 +17,8 @@
 #include <vector>
 
 #include "aero/rotation.h"
+#include "tests/test_constants.h"
+#include "tests/tools/test_files.h"
 #include "aero/scenario_loader.h"
 #include "cli_in_process.h"
 #include "plugin/scenario_runner.h"
@@ -26,19 +28,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kWorlds = AEROBULLET_SOURCE_DIR "/worlds";
 const std::string kBase = kWorlds + "/f4c_upset_study.yaml";
 const std::string kLqr = kWorlds + "/f4c_lqr_upset.yaml";
-constexpr double kDeg = M_PI / 180.0;
 
-std::string read(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test_files::read;
 
-long lines_in(const std::string& s) { return std::count(s.begin(), s.end(), '\n'); }
+long count_lines(const std::string& s) { return std::count(s.begin(), s.end(), '\n'); }
 
 // The tiny grid: 2 x 2 cases, 8 s on the native engine.
 const std::vector<std::string> kTiny = {"upset-study", kBase, "--controllers", "lqr=" + kLqr,
@@ -191,7 +186,7 @@ TEST_F(UpsetStudyCli, BadGridStringsAreOneLineErrors) {
                               "phi_deg=0:10:5,phi_deg=0:10:5", "theta_deg=0:95:5", "phi_deg", "p_deg_s=0:1e9:1e8"}) {
     const CliRun r = run_cli_in_process({"upset-study", kBase, "--grid", g, "--json"});
     EXPECT_EQ(r.status, 1) << g;
-    EXPECT_EQ(lines_in(r.err), 1) << g << ": " << r.err;
+    EXPECT_EQ(count_lines(r.err), 1) << g << ": " << r.err;
     EXPECT_NE(r.err.find("--grid"), std::string::npos) << g << ": " << r.err;
     EXPECT_TRUE(r.out.empty()) << g;
   }

@@ -19,6 +19,7 @@
 #include <sstream>
 
 #include "aero/rotation.h"
+#include "tests/test_constants.h"
 #include "aero/scenario_loader.h"
 #include "cli_in_process.h"
 #include "plugin/scenario_runner.h"
@@ -28,7 +29,6 @@
 
 namespace {
 
-const std::string kWorlds = AEROBULLET_SOURCE_DIR "/worlds";
 
 class VisionSweepCli : public test_files::TempDirTest {
  protected:

@@ -6,6 +6,7 @@
 // frame instants k / rate, and the horizon estimator's quantization bound
 // (horizon_estimator_test.cpp: 0.1 deg for the forward camera).
 #include "control/vision/attitude_sensor.h"
+#include "tests/test_constants.h"
 
 #include <gtest/gtest.h>
 
@@ -17,7 +18,6 @@
 
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
 const vision::Intrinsics kCam = vision::Intrinsics::from_horizontal_fov(640, 480, 60.0 * kDeg);
 constexpr double kBound = 0.15 * kDeg;  // horizon estimate error bound (0.1 deg, with margin)
 constexpr double kRollRate = 0.3;       // rad/s

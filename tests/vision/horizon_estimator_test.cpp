@@ -11,6 +11,7 @@
 // 0.103 deg at f = 554 px; its direction (phi for the forward camera) by
 // <= atan(1 px / (L / 2)) over a chord of L px.
 #include "control/vision/horizon_estimator.h"
+#include "tests/test_constants.h"
 
 #include <gtest/gtest.h>
 
@@ -23,8 +24,7 @@
 
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
-const vision::Intrinsics kCam = vision::Intrinsics::from_horizontal_fov(640, 480, 60.0 * kDeg);
+const vision::Intrinsics kHorizonCam = vision::Intrinsics::from_horizontal_fov(640, 480, 60.0 * kDeg);
 
 aero::RigidBodyState state_at(double phi, double theta, double psi, double altitude_m = 300.0) {
   aero::RigidBodyState s;
@@ -68,10 +68,10 @@ GridStats run_grid(double noise_sigma, double bound_scale, const vision::CameraM
       for (double psi_deg : {0.0, 70.0, -135.0}) {
         const double phi = phi_deg * kDeg, theta = theta_deg * kDeg, psi = psi_deg * kDeg;
         const auto pose = vision::camera_pose(state_at(phi, theta, psi), mount);
-        cv::Mat img = vision::test::render_view(kCam, pose, scene);
+        cv::Mat img = vision::test::render_view(kHorizonCam, pose, scene);
         if (noise_sigma > 0.0) vision::test::add_gaussian_noise(img, noise_sigma, seed++);
-        const auto e = vision::estimate_from_horizon(img, kCam, mount, hs);
-        const double L = chord_px(vision::horizon_line(kCam, pose), kCam);
+        const auto e = vision::estimate_from_horizon(img, kHorizonCam, mount, hs);
+        const double L = chord_px(vision::horizon_line(kHorizonCam, pose), kHorizonCam);
         if (L == 0.0) {  // the true horizon is out of view: must be flagged
           EXPECT_FALSE(e.attitude_valid) << e.status << " at phi " << phi_deg << " theta " << theta_deg;
           ++g.out_of_view;
@@ -84,7 +84,7 @@ GridStats run_grid(double noise_sigma, double bound_scale, const vision::CameraM
         EXPECT_GT(e.quality, 0.5);
         const double dphi = std::abs(e.phi_rad - phi), dtheta = std::abs(e.theta_rad - theta);
         EXPECT_LE(dphi, bound_scale * std::atan(1.0 / (0.5 * L))) << "phi " << phi_deg << " theta " << theta_deg;
-        EXPECT_LE(dtheta, bound_scale * std::atan(1.0 / kCam.fx_px)) << "phi " << phi_deg << " theta " << theta_deg;
+        EXPECT_LE(dtheta, bound_scale * std::atan(1.0 / kHorizonCam.fx_px)) << "phi " << phi_deg << " theta " << theta_deg;
         g.max_phi = std::max(g.max_phi, dphi);
         g.max_theta = std::max(g.max_theta, dtheta);
         g.ss_phi += dphi * dphi;
@@ -110,11 +110,11 @@ TEST(HorizonEstimator, InvertsHorizonLineExactly) {
       for (double theta : {-0.5, 0.0, 0.35})
         for (double psi : {0.0, 2.5}) {
           const auto pose = vision::camera_pose(state_at(phi, theta, psi), mount);
-          const Eigen::Vector2d pt = vision::roll_pitch_from_horizon(vision::horizon_line(kCam, pose), kCam, mount);
+          const Eigen::Vector2d pt = vision::roll_pitch_from_horizon(vision::horizon_line(kHorizonCam, pose), kHorizonCam, mount);
           EXPECT_NEAR(pt.x(), phi, 1e-12);
           EXPECT_NEAR(pt.y(), theta, 1e-12);
         }
-  EXPECT_THROW(vision::roll_pitch_from_horizon(Eigen::Vector3d::Zero(), kCam, {}), std::invalid_argument);
+  EXPECT_THROW(vision::roll_pitch_from_horizon(Eigen::Vector3d::Zero(), kHorizonCam, {}), std::invalid_argument);
 }
 
 TEST(HorizonEstimator, GridOfAttitudesWithinTheQuantizationBound) {
@@ -146,7 +146,7 @@ TEST(HorizonEstimator, DepressedCameraGrid) {
 }
 
 void expect_no_horizon(const cv::Mat& img, const char* what) {
-  const auto e = vision::estimate_from_horizon(img, kCam, {});
+  const auto e = vision::estimate_from_horizon(img, kHorizonCam, {});
   EXPECT_FALSE(e.attitude_valid) << what << ": " << e.status;
   EXPECT_EQ(e.phi_rad, 0.0) << what;
   EXPECT_EQ(e.theta_rad, 0.0) << what;
@@ -158,11 +158,11 @@ TEST(HorizonEstimator, NoHorizonInViewIsFlaggedNotGarbage) {
   const vision::test::SyntheticScene scene;
   // Pitch +-60 deg: the vertical half field of view is atan(240 / 554) = 23.4 deg,
   // so the horizon is 36.6 deg out of the view: all sky / all ground.
-  const cv::Mat sky = vision::test::render_view(kCam, vision::camera_pose(state_at(0.2, 60 * kDeg, 0), {}), scene);
-  const cv::Mat ground = vision::test::render_view(kCam, vision::camera_pose(state_at(0.2, -60 * kDeg, 0), {}), scene);
+  const cv::Mat sky = vision::test::render_view(kHorizonCam, vision::camera_pose(state_at(0.2, 60 * kDeg, 0), {}), scene);
+  const cv::Mat ground = vision::test::render_view(kHorizonCam, vision::camera_pose(state_at(0.2, -60 * kDeg, 0), {}), scene);
   expect_no_horizon(sky, "all sky");
   expect_no_horizon(ground, "all ground (checkerboard fields)");
-  EXPECT_NE(vision::estimate_from_horizon(sky, kCam, {}).status.find("no horizon"), std::string::npos);
+  EXPECT_NE(vision::estimate_from_horizon(sky, kHorizonCam, {}).status.find("no horizon"), std::string::npos);
   cv::Mat noisy_sky = sky.clone(), noisy_ground = ground.clone();
   vision::test::add_gaussian_noise(noisy_sky, 10.0, 3);
   vision::test::add_gaussian_noise(noisy_ground, 10.0, 4);
@@ -170,12 +170,12 @@ TEST(HorizonEstimator, NoHorizonInViewIsFlaggedNotGarbage) {
   expect_no_horizon(noisy_ground, "all ground with noise");
   // A smooth sky gradient (a renderer's haze) has an Otsu split and a straight iso-line,
   // but no edge: rejected by the step test.
-  cv::Mat gradient(kCam.height_px, kCam.width_px, CV_8UC3);
+  cv::Mat gradient(kHorizonCam.height_px, kHorizonCam.width_px, CV_8UC3);
   for (int v = 0; v < gradient.rows; ++v)
     gradient.row(v).setTo(cv::Scalar(255 - 0.25 * v, 200, 120));
   expect_no_horizon(gradient, "sky gradient");
   // Random blobs (no straight boundary): the fit residual / inlier test.
-  cv::Mat blobs(kCam.height_px, kCam.width_px, CV_8UC3, scene.field_a);
+  cv::Mat blobs(kHorizonCam.height_px, kHorizonCam.width_px, CV_8UC3, scene.field_a);
   cv::RNG rng(5);
   for (int i = 0; i < 25; ++i)
     cv::circle(blobs, cv::Point(rng.uniform(0, 640), rng.uniform(0, 480)), rng.uniform(10, 60),
@@ -185,13 +185,13 @@ TEST(HorizonEstimator, NoHorizonInViewIsFlaggedNotGarbage) {
 
 TEST(HorizonEstimator, RejectsBadInput) {
   cv::Mat gray(480, 640, CV_8UC1, cv::Scalar(0));
-  EXPECT_THROW(vision::fit_horizon(gray, kCam), std::invalid_argument);
+  EXPECT_THROW(vision::fit_horizon(gray, kHorizonCam), std::invalid_argument);
   cv::Mat small(240, 320, CV_8UC3);
-  EXPECT_THROW(vision::fit_horizon(small, kCam), std::invalid_argument);
+  EXPECT_THROW(vision::fit_horizon(small, kHorizonCam), std::invalid_argument);
   vision::HorizonSettings bad;
   bad.blur_px = 4;
   cv::Mat ok(480, 640, CV_8UC3, cv::Scalar(0));
-  EXPECT_THROW(vision::fit_horizon(ok, kCam, bad), std::invalid_argument);
+  EXPECT_THROW(vision::fit_horizon(ok, kHorizonCam, bad), std::invalid_argument);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 // the full chain on synthetic views (synthetic_view.h: markers warped by their
 // plane's homography), against the true state.
 #include "control/vision/landmark_estimator.h"
+#include "tests/test_constants.h"
 
 #include <gtest/gtest.h>
 
@@ -14,8 +15,7 @@
 
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
-const vision::Intrinsics kCam = vision::Intrinsics::from_horizontal_fov(640, 480, 60.0 * kDeg);
+const vision::Intrinsics kLandmarkCam = vision::Intrinsics::from_horizontal_fov(640, 480, 60.0 * kDeg);
 constexpr double kGround = 5.0;  // ground plane at down = 5 m (not 0: catches a dropped offset)
 
 vision::CameraMount depressed_mount() {
@@ -62,7 +62,7 @@ TEST(LandmarkEstimator, ExactCornersGiveTheTruePose) {
       for (double psi : {0.0, 1.7, -2.8}) {
         const Eigen::Vector3d p0(1200.0, -300.0, kGround - 100.0);
         const auto markers = markers_ahead(p0, psi);
-        const vision::LandmarkEstimator est(kCam, mount, markers, kGround);
+        const vision::LandmarkEstimator est(kLandmarkCam, mount, markers, kGround);
         const auto s = state_at(phi, theta, psi, p0);
         const auto pose = vision::camera_pose(s, mount);
         std::vector<vision::MarkerDetection> det;
@@ -70,7 +70,7 @@ TEST(LandmarkEstimator, ExactCornersGiveTheTruePose) {
           vision::MarkerDetection d;
           d.id = m.id;
           const auto c = m.corners_N_m();
-          for (int i = 0; i < 4; ++i) d.corners_px[i] = *vision::project(kCam, pose, c[i]);
+          for (int i = 0; i < 4; ++i) d.corners_px[i] = *vision::project(kLandmarkCam, pose, c[i]);
           det.push_back(d);
         }
         const auto e = est.estimate_from_detections(det);
@@ -100,17 +100,17 @@ TEST(LandmarkEstimator, RenderedMarkersGrid) {
         const double phi = phi_deg * kDeg, theta = theta_deg * kDeg, psi = psi_deg * kDeg;
         const Eigen::Vector3d p0(-500.0, 800.0, kGround - 100.0);
         scene.markers = markers_ahead(p0, psi);
-        const vision::LandmarkEstimator est(kCam, mount, scene.markers, kGround);
+        const vision::LandmarkEstimator est(kLandmarkCam, mount, scene.markers, kGround);
         const auto s = state_at(phi, theta, psi, p0);
-        const cv::Mat img = vision::test::render_view(kCam, vision::camera_pose(s, mount), scene);
+        const cv::Mat img = vision::test::render_view(kLandmarkCam, vision::camera_pose(s, mount), scene);
         const auto det = est.detect(img);
         // detected: exactly the markers whose four corners project into the image
         size_t in_view = 0;
         for (const auto& m : scene.markers) {
           bool all = true;
           for (const auto& c : m.corners_N_m()) {
-            const auto uv = vision::project(kCam, vision::camera_pose(s, mount), c);
-            all = all && uv && kCam.contains(*uv);
+            const auto uv = vision::project(kLandmarkCam, vision::camera_pose(s, mount), c);
+            all = all && uv && kLandmarkCam.contains(*uv);
           }
           in_view += all;
         }
@@ -150,9 +150,9 @@ TEST(LandmarkEstimator, GaussianNoise) {
       const double phi = phi_deg * kDeg, theta = 0.05, psi = psi_deg * kDeg;
       const Eigen::Vector3d p0(200.0, 100.0, kGround - 100.0);
       scene.markers = markers_ahead(p0, psi);
-      const vision::LandmarkEstimator est(kCam, mount, scene.markers, kGround);
+      const vision::LandmarkEstimator est(kLandmarkCam, mount, scene.markers, kGround);
       const auto s = state_at(phi, theta, psi, p0);
-      cv::Mat img = vision::test::render_view(kCam, vision::camera_pose(s, mount), scene);
+      cv::Mat img = vision::test::render_view(kLandmarkCam, vision::camera_pose(s, mount), scene);
       vision::test::add_gaussian_noise(img, 8.0, seed++);
       const auto e = est.estimate(img);
       ASSERT_TRUE(e.attitude_valid) << e.status;
@@ -169,8 +169,8 @@ TEST(LandmarkEstimator, TooFewMarkersIsFlagged) {
   scene.ground_down_m = kGround;
   const auto markers = markers_ahead(p0, 0.0);
   // markers known to the estimator but not drawn: nothing to see
-  const vision::LandmarkEstimator est(kCam, mount, markers, kGround);
-  const cv::Mat img = vision::test::render_view(kCam, vision::camera_pose(state_at(0, 0, 0, p0), mount), scene);
+  const vision::LandmarkEstimator est(kLandmarkCam, mount, markers, kGround);
+  const cv::Mat img = vision::test::render_view(kLandmarkCam, vision::camera_pose(state_at(0, 0, 0, p0), mount), scene);
   const auto e = est.estimate(img);
   EXPECT_FALSE(e.attitude_valid || e.heading_valid || e.position_valid);
   EXPECT_EQ(e.status, "0 markers < 1 needed");
@@ -179,11 +179,11 @@ TEST(LandmarkEstimator, TooFewMarkersIsFlagged) {
   vision::LandmarkSettings two;
   two.min_markers = 2;
   scene.markers = {markers[0]};
-  const vision::LandmarkEstimator est2(kCam, mount, markers, kGround, two);
-  const cv::Mat img1 = vision::test::render_view(kCam, vision::camera_pose(state_at(0, 0, 0, p0), mount), scene);
+  const vision::LandmarkEstimator est2(kLandmarkCam, mount, markers, kGround, two);
+  const cv::Mat img1 = vision::test::render_view(kLandmarkCam, vision::camera_pose(state_at(0, 0, 0, p0), mount), scene);
   EXPECT_EQ(est2.estimate(img1).status, "1 markers < 2 needed");
   // a drawn marker the estimator does not know is ignored
-  const vision::LandmarkEstimator est3(kCam, mount, {markers[1]}, kGround);
+  const vision::LandmarkEstimator est3(kLandmarkCam, mount, {markers[1]}, kGround);
   EXPECT_FALSE(est3.estimate(img1).attitude_valid);
 }
 
@@ -191,12 +191,12 @@ TEST(LandmarkEstimator, RejectsBadMarkers) {
   vision::GroundMarker m;
   m.center_N_m = {0, 0, kGround};
   m.id = 50;
-  EXPECT_THROW(vision::LandmarkEstimator(kCam, {}, {m}, kGround), std::invalid_argument);
+  EXPECT_THROW(vision::LandmarkEstimator(kLandmarkCam, {}, {m}, kGround), std::invalid_argument);
   m.id = 4;
-  EXPECT_THROW(vision::LandmarkEstimator(kCam, {}, {m, m}, kGround), std::invalid_argument);
-  EXPECT_THROW(vision::LandmarkEstimator(kCam, {}, {m}, kGround + 1.0), std::invalid_argument);
+  EXPECT_THROW(vision::LandmarkEstimator(kLandmarkCam, {}, {m, m}, kGround), std::invalid_argument);
+  EXPECT_THROW(vision::LandmarkEstimator(kLandmarkCam, {}, {m}, kGround + 1.0), std::invalid_argument);
   m.size_m = 0.0;
-  EXPECT_THROW(vision::LandmarkEstimator(kCam, {}, {m}, kGround), std::invalid_argument);
+  EXPECT_THROW(vision::LandmarkEstimator(kLandmarkCam, {}, {m}, kGround), std::invalid_argument);
 }
 
 }  // namespace

@@ -13,10 +13,10 @@
 #include <random>
 
 #include "control/vision/rate_blended_attitude.h"
+#include "tests/test_constants.h"
 
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
 
 vision::AttitudeEstimate estimate(double t_capture, double phi, double theta, double psi, bool heading = true) {
   vision::AttitudeEstimate e;
