@@ -1,15 +1,9 @@
 #include "aero/yaml_fields.h"
 
-#include <yaml-cpp/eventhandler.h>
-#include <yaml-cpp/parser.h>
-
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <cstdlib>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <utility>
 
 namespace aero {
@@ -354,143 +348,6 @@ std::optional<List> Section::list(const std::string& key, bool required, const s
 
 void require_positive(const Reader& r, const Quantity& q, const std::string& fix) {
   if (!(q.si > 0.0)) fail_at(r, q, "must be > 0", fix);
-}
-
-// ---- documents and files -----------------------------------------------------------------------
-
-namespace {
-/// Counts the documents of a YAML stream (at most two are asked for) and keeps
-/// where each starts and where the second one's first node is.
-class DocumentScan : public YAML::EventHandler {
- public:
-  int documents = 0;
-  YAML::Mark first_start, second_start, second_node = YAML::Mark::null_mark();
-
-  void OnDocumentStart(const YAML::Mark& m) override {
-    ++documents;
-    (documents == 1 ? first_start : second_start) = m;
-  }
-  void OnDocumentEnd() override {}
-  void OnNull(const YAML::Mark& m, YAML::anchor_t) override { node(m); }
-  void OnAlias(const YAML::Mark& m, YAML::anchor_t) override { node(m); }
-  void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t, const std::string&) override { node(m); }
-  void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
-    node(m);
-  }
-  void OnSequenceEnd() override {}
-  void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
-    node(m);
-  }
-  void OnMapEnd() override {}
-
- private:
-  void node(const YAML::Mark& m) {
-    if (documents == 2 && second_node.is_null()) second_node = m;
-  }
-};
-}  // namespace
-
-YAML::Node parse_document(const Reader& r, const std::string& text, const std::string& empty_fix,
-                          const std::string& multi_fix) {
-  // Not YAML::LoadAll: yaml-cpp 0.7 (Debian bookworm) loops forever, allocating,
-  // on a document that starts with a ',' (the text "," alone hangs it; found by
-  // tests/fuzz/scenario_loader_fuzz). Its parser returns the same empty document
-  // again and again without consuming the token. So: count at most two documents
-  // with an event handler (a second one that starts where the first did is that
-  // stall), then build the first one with YAML::Load.
-  DocumentScan scan;
-  YAML::Node doc;
-  try {
-    std::istringstream in(text);
-    YAML::Parser parser(in);
-    while (scan.documents < 2 && parser.HandleNextDocument(scan)) {
-    }
-    if (scan.documents == 2 && scan.second_start.pos == scan.first_start.pos) {
-      r.fail(scan.first_start, "", "malformed YAML: a ',' outside any [...] or {...}",
-             "remove the ',' or put the list in brackets: [a, b]");
-    }
-    if (scan.documents >= 1) doc = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    r.fail(e.mark, "", "malformed YAML: " + e.msg, "fix the YAML syntax at this line (indentation, colons, brackets)");
-  } catch (const YAML::Exception& e) {
-    r.fail(e.mark, "", "cannot parse YAML: " + e.msg, "fix the YAML syntax");
-  }
-  if (scan.documents == 0 || (scan.documents == 1 && doc.IsNull())) {
-    r.fail(YAML::Mark::null_mark(), "", "the file is empty", empty_fix);
-  }
-  if (scan.documents > 1) {
-    r.fail(scan.second_node.is_null() ? scan.second_start : scan.second_node, "",
-           "holds more than one YAML document ('---')", multi_fix);
-  }
-  return doc;
-}
-
-std::string read_text_file(const std::string& path, const std::string& kind) {
-  std::error_code ec;
-  const std::filesystem::path p(path);
-  if (!std::filesystem::exists(p, ec)) {
-    throw LoadError(path, 0, "", "file not found", "check the path (relative paths start at the working directory)");
-  }
-  if (std::filesystem::is_directory(p, ec)) {
-    throw LoadError(path, 0, "", "is a directory, not " + kind, "give the path of a .yaml file");
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw LoadError(path, 0, "", "cannot open the file for reading", "check its permissions");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw LoadError(path, 0, "", "error while reading the file", "check the file and its permissions");
-  return ss.str();
-}
-
-// ---- mass properties -----------------------------------------------------------------------------
-
-namespace {
-const Alts kMass = {{"mass_kg", 1.0}, {"mass_slug", kSlug}, {"mass_lbm", kLbm}, {"weight_N", 1.0 / kG0},
-                    {"weight_lb", kLbf / kG0}};
-const Alts kIxx = {{"Ixx_kg_m2", 1.0}, {"Ixx_slug_ft2", kSlugFt2}};
-const Alts kIyy = {{"Iyy_kg_m2", 1.0}, {"Iyy_slug_ft2", kSlugFt2}};
-const Alts kIzz = {{"Izz_kg_m2", 1.0}, {"Izz_slug_ft2", kSlugFt2}};
-const Alts kIxz = {{"Ixz_kg_m2", 1.0}, {"Ixz_slug_ft2", kSlugFt2}};
-}  // namespace
-
-const std::vector<std::string>& mass_property_keys() {
-  static const std::vector<std::string> keys = keys_of({&kMass, &kIxx, &kIyy, &kIzz, &kIxz});
-  return keys;
-}
-
-MassProperties read_mass_properties(const Section& s, const std::string& body) {
-  const Reader& r = s.reader();
-  const Quantity m = s.quantity(kMass, true, 0, "the " + body + "'s mass (weight_lb: its weight in pound-force)");
-  require_positive(r, m, "give the " + body + "'s mass, e.g. mass_kg: 1247");
-  const Quantity Ixx = s.quantity(kIxx, true, 0, "the moment of inertia about x_B");
-  const Quantity Iyy = s.quantity(kIyy, true, 0, "the moment of inertia about y_B");
-  const Quantity Izz = s.quantity(kIzz, true, 0, "the moment of inertia about z_B");
-  const Quantity Ixz = s.quantity(kIxz, false, 0, "the product of inertia int(x z dm)");
-  for (const Quantity* I : {&Ixx, &Iyy, &Izz}) {
-    require_positive(r, *I, "give the moment of inertia (> 0) in the unit the key names");
-  }
-  const double tol = 1e-9 * (Ixx.si + Iyy.si + Izz.si);
-  const std::pair<const Quantity*, std::pair<const Quantity*, const Quantity*>> tri[] = {
-      {&Izz, {&Ixx, &Iyy}}, {&Ixx, {&Iyy, &Izz}}, {&Iyy, {&Ixx, &Izz}}};
-  for (const auto& [big, pair] : tri) {
-    if (big->si > pair.first->si + pair.second->si + tol) {
-      fail_at(r, *big,
-              "exceeds " + pair.first->key + " + " + pair.second->key +
-                  " (no rigid body has one moment of inertia larger than the sum of the other two)",
-              "check the inertia values and their units (kg m^2 vs slug ft^2)");
-    }
-  }
-  if (!(Ixx.si * Izz.si - Ixz.si * Ixz.si > 0.0)) {
-    fail_at(r, Ixz, "Ixz too large: Ixx Izz - Ixz^2 must be > 0 for a positive definite inertia tensor",
-            "check Ixz and its units; |Ixz| must be below sqrt(Ixx Izz)");
-  }
-  MassProperties out;
-  out.mass_kg = m.si;
-  out.Ixx_kg_m2 = Ixx.si;
-  out.Iyy_kg_m2 = Iyy.si;
-  out.Izz_kg_m2 = Izz.si;
-  out.Ixz_kg_m2 = Ixz.si;
-  return out;
 }
 
 }  // namespace aero::yaml_fields
