@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -512,6 +513,23 @@ TEST(ScenarioLoaderErrors, FileProblemsHaveNoLine) {
     EXPECT_EQ(e.line(), 1);
     EXPECT_NE(e.reason().find("must be a mapping of scenario sections"), std::string::npos);
     EXPECT_NE(e.fix().find("worlds/README.md"), std::string::npos);
+  }
+}
+
+// The engine names of the scenario files and the CLI: engine_kind_from inverts
+// to_string (aero/scenario.h) and names what it cannot read.
+TEST(ScenarioNames, EngineKindFromInvertsToStringAndRejectsOtherNames) {
+  for (const EngineKind k : {EngineKind::Bullet, EngineKind::Native, EngineKind::Linear}) {
+    EXPECT_EQ(engine_kind_from(to_string(k)), k) << to_string(k);
+  }
+  for (const std::string bad : {"", "Bullet", "rk4", "native "}) {
+    try {
+      engine_kind_from(bad);
+      ADD_FAILURE() << "no error for \"" << bad << "\"";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("\"" + bad + "\""), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("bullet, native or linear"), std::string::npos) << e.what();
+    }
   }
 }
 
