@@ -110,6 +110,14 @@ inline void molecular_temperature_and_pressure(double H, double& T_M, double& p)
 
 }  // namespace
 
+const Isa1976BaseLayer& isa1976_base_layer() {
+  static const Isa1976BaseLayer base = [] {
+    const Layer& l = layers().layer[0];
+    return Isa1976BaseLayer{layers().layer[1].H_b_m, l.L_K_m, l.T_M_b_K, l.p_b_Pa, l.k};
+  }();
+  return base;
+}
+
 AtmosphereState isa1976(double geometric_altitude_m) {
   const double Z = geometric_altitude_m;
   if (!isa1976_in_range(Z)) throw_out_of_range("isa1976", Z);  // also catches NaN

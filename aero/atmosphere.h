@@ -93,6 +93,19 @@ AtmosphereState isa1976(double geometric_altitude_m);
 /// Same valid range; throws std::out_of_range like isa1976 (naming this function).
 double isa1976_density_kg_m3(double geometric_altitude_m);
 
+/// The lowest layer (b = 0, the troposphere, H < 11000 m') as
+/// isa1976_density_kg_m3 evaluates it, for code that evaluates the density of
+/// many altitudes at once (aero/six_dof_wrench_batch.h):
+///     T_M = T_M_b + L H,   p = p_b (T_M_b / T_M)^k,   rho = p / (R_air T_M).
+struct Isa1976BaseLayer {
+  double H_top_m;   ///< geopotential top of the layer (base of layer 1), m'
+  double L_K_m;     ///< dT_M/dH
+  double T_M_b_K;   ///< T_M at H = 0
+  double p_b_Pa;    ///< p at H = 0
+  double k;         ///< exponent g0 M0 / (R* L)
+};
+const Isa1976BaseLayer& isa1976_base_layer();
+
 /// Geopotential altitude H [m'] of geometric altitude Z [m], eqs. (18-19):
 ///     H = r0 Z / (r0 + Z),   r0 = 6356766 m.
 /// Precondition: Z > -r0 (pure formula, no range check; H < Z for Z > 0).

@@ -27,6 +27,10 @@ class CoefficientModel final : public AeroModel {
   AeroWrench evaluate(const AeroInputs& in) const override;
   double alpha_min_rad() const override { return c_.alpha_min_rad; }
   double alpha_max_rad() const override { return c_.alpha_max_rad; }
+  /// The data evaluate() uses (for the lane-parallel kernel, aero/six_dof_wrench_batch.h).
+  const AeroCoefficients& coefficients() const { return c_; }
+  const ReferenceGeometry& geometry() const { return g_; }
+  const ThrustModel& thrust() const { return t_; }
 
  private:
   AeroCoefficients c_;

@@ -1,0 +1,70 @@
+#pragma once
+// six_dof_wrench (aero/six_dof_wrench.h) for up to eight aircraft at once that
+// share one CoefficientModel (a fleet of the same type), evaluated in the eight
+// double lanes of an AVX-512 register: the same equations (air data,
+// coefficient model, implicit alpha_dot term), written once per lane instead of
+// once per aircraft.
+//
+// The lanes differ from the scalar six_dof_wrench only where the scalar path
+// calls libm: atan(w/u), asin(v/V) and the troposphere's pow come from glibc's
+// vector math library libmvec (_ZGVeN8v_atan, _ZGVeN8v_asin, _ZGVeN8vv_pow,
+// documented to <= 4 ulp); every other operation is the scalar path's, in its
+// order, without contraction into FMA. So a lane agrees with six_dof_wrench to
+// a few ulp of alpha, beta and rho (relative 1e-14 of the wrench, tested in
+// tests/aero/six_dof_wrench_batch_test.cpp), and a lane's result does not
+// depend on the other lanes or on its position.
+//
+// A lane the vector kernel does not cover is marked (vector_ok[i] == false)
+// for the caller to evaluate with the scalar six_dof_wrench, which gives the
+// value or throws its exact error: an airspeed <= 1e-6 m/s, u_rel <= 0 (alpha
+// needs atan2), an altitude outside the troposphere (-5000 m <= Z, H < 11000
+// m': other layers, and the out-of-range error), a non-physical implicit term,
+// or a non-finite result. Every lane is so marked when the CPU has no AVX-512F
+// (wrench_batch_vectorized() == false): the caller then runs the scalar path
+// throughout, as without batching.
+#include <Eigen/Core>
+
+#include "aero/coefficient_model.h"
+#include "aero/controls.h"
+#include "aero/six_dof.h"
+
+namespace aero {
+
+/// Inputs and outputs of up to kLanes aircraft, structure of arrays (one row
+/// per component, one column per aircraft). Filled by set_lane.
+struct WrenchBatch {
+  static constexpr int kLanes = 8;
+  int n = 0;  ///< lanes in use, [0, kLanes]
+
+  // Inputs (set_lane): state, attitude's last row, wind and gust in B, held
+  // controls, 1/m and g of the aircraft in that lane.
+  alignas(64) double v_B_m_s[3][kLanes] = {};
+  alignas(64) double w_B_rad_s[3][kLanes] = {};
+  alignas(64) double altitude_m[kLanes] = {};
+  alignas(64) double R_NB_row2[3][kLanes] = {};  ///< R_NB(2, j): gravity in B is g (R_NB(2, 0..2))
+  alignas(64) double wind_B_m_s[3][kLanes] = {};  ///< R_NB^T wind_N (zero when wind_N is zero)
+  alignas(64) double gust_B_m_s[3][kLanes] = {};
+  alignas(64) double controls[4][kLanes] = {};  ///< delta_e, delta_a, delta_r (rad), thrust (N)
+  alignas(64) double inv_mass_kg[kLanes] = {};
+  alignas(64) double g_m_s2[kLanes] = {};
+
+  // Outputs (coefficient_wrench_batch).
+  alignas(64) double F_B_N[3][kLanes] = {};
+  alignas(64) double M_B_N_m[3][kLanes] = {};
+  bool vector_ok[kLanes] = {};  ///< false: evaluate this lane with six_dof_wrench
+
+  /// Lane i (< kLanes) as six_dof_wrench(v_B, w_B, altitude, R_NB, u, model, k) takes it.
+  void set_lane(int i, const Eigen::Vector3d& v_B, const Eigen::Vector3d& w_B, double altitude,
+                const Eigen::Matrix3d& R_NB, const Controls& u, const RigidBodyConstants& k);
+};
+
+/// True when this CPU runs the vector kernel (AVX-512F); false: every lane is
+/// left to the scalar path.
+bool wrench_batch_vectorized();
+
+/// Evaluates lanes [0, batch.n) of `model`: F_B_N, M_B_N_m and vector_ok (see
+/// the header comment). Lanes >= n are computed on a copy of lane 0 and
+/// ignored. Never throws.
+void coefficient_wrench_batch(const CoefficientModel& model, WrenchBatch& batch);
+
+}  // namespace aero
