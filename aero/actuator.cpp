@@ -30,8 +30,12 @@ void check_position(const ActuatorParams& p, const std::string& channel, double 
                       number(p.max) + "]");
 }
 
-void check_command(const std::string& channel, double u) {
-  if (!std::isfinite(u)) fail(channel, "command " + number(u) + " is not finite (a diverged controller?)");
+[[noreturn, gnu::cold, gnu::noinline]] void fail_command(const std::string& channel, double u) {
+  fail(channel, "command " + number(u) + " is not finite (a diverged controller?)");
+}
+
+inline void check_command(const std::string& channel, double u) {
+  if (!std::isfinite(u)) fail_command(channel, u);
 }
 
 void check_dt(const std::string& channel, double dt_s) {
@@ -39,23 +43,24 @@ void check_dt(const std::string& channel, double dt_s) {
     fail(channel, "time step dt_s = " + number(dt_s) + " must be finite and >= 0");
 }
 
-/// Exact solution of dx/dt = sat_r((u - x)/tau) after dt (no position limit).
-double exact_step(double x, double u, double tau, double r, double dt) {
+/// Exact solution of dx/dt = sat_r((u - x)/tau) after dt (no position limit);
+/// em1 = expm1(-dt / tau) (unused for tau = 0).
+[[gnu::always_inline]] inline double exact_step(double x, double u, double tau, double r, double dt, double em1) {
   const double e = u - x;
   if (e == 0.0) return x;
   const double sign = e > 0.0 ? 1.0 : -1.0;
   if (tau == 0.0) return x + std::clamp(e, -r * dt, r * dt);  // r = inf: x + e = u
   const double band = r * tau;                                // |u - x| at which the ramp ends (inf if r = inf)
-  if (std::fabs(e) <= band) return x - e * std::expm1(-dt / tau);  // = u + (x - u) e^{-dt/tau}
+  if (std::fabs(e) <= band) return x - e * em1;  // = u + (x - u) e^{-dt/tau}
   const double t1 = (std::fabs(e) - band) / r;                      // duration of the ramp
   if (dt <= t1) return x + sign * r * dt;
   return u - sign * band * std::exp(-(dt - t1) / tau);
 }
 
 /// Exact lag step from x, change clamped to +-r dt (JSBSim FGActuator's rate limiter).
-double clamped_step(double x, double u, double tau, double r, double dt) {
+[[gnu::always_inline]] inline double clamped_step(double x, double u, double tau, double r, double dt, double em1) {
   const double e = u - x;
-  const double lag_change = tau == 0.0 ? e : -e * std::expm1(-dt / tau);
+  const double lag_change = tau == 0.0 ? e : -e * em1;
   return x + std::clamp(lag_change, -r * dt, r * dt);
 }
 
@@ -100,10 +105,18 @@ void Actuator::reset(double position) {
 double Actuator::step(double command, double dt_s) {
   check_command(channel_, command);
   check_dt(channel_, dt_s);
+  return step_checked(command, dt_s);
+}
+
+[[gnu::always_inline]] inline double Actuator::step_checked(double command, double dt_s) {
   if (dt_s == 0.0) return x_;
+  if (dt_s != decay_dt_s_) {  // the same value every step of a run: computed once
+    decay_expm1_ = p_.lag_s > 0.0 ? std::expm1(-dt_s / p_.lag_s) : 0.0;
+    decay_dt_s_ = dt_s;
+  }
   const double x = p_.rate_model == RateLimitModel::ExactContinuous
-                       ? exact_step(x_, command, p_.lag_s, p_.rate_per_s, dt_s)
-                       : clamped_step(x_, command, p_.lag_s, p_.rate_per_s, dt_s);
+                       ? exact_step(x_, command, p_.lag_s, p_.rate_per_s, dt_s, decay_expm1_)
+                       : clamped_step(x_, command, p_.lag_s, p_.rate_per_s, dt_s, decay_expm1_);
   x_ = std::clamp(x, p_.min, p_.max);
   return x_;
 }
@@ -144,11 +157,15 @@ Controls ActuatorSet::step(const Controls& command, double dt_s) {
   check_command(thrust.channel(), command.thrust_N);
   if (!(dt_s >= 0.0) || !std::isfinite(dt_s))
     throw std::invalid_argument("actuator set: time step dt_s = " + number(dt_s) + " must be finite and >= 0");
+  return step_prechecked(command, dt_s);
+}
+
+Controls ActuatorSet::step_prechecked(const Controls& command, double dt_s) {
   Controls out;
-  out.delta_e_rad = elevator.step(command.delta_e_rad, dt_s);
-  out.delta_a_rad = aileron.step(command.delta_a_rad, dt_s);
-  out.delta_r_rad = rudder.step(command.delta_r_rad, dt_s);
-  out.thrust_N = thrust.step(command.thrust_N, dt_s);
+  out.delta_e_rad = elevator.step_checked(command.delta_e_rad, dt_s);
+  out.delta_a_rad = aileron.step_checked(command.delta_a_rad, dt_s);
+  out.delta_r_rad = rudder.step_checked(command.delta_r_rad, dt_s);
+  out.thrust_N = thrust.step_checked(command.thrust_N, dt_s);
   return out;
 }
 

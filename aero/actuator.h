@@ -97,9 +97,16 @@ class Actuator {
   const std::string& channel() const { return channel_; }
 
  private:
+  friend struct ActuatorSet;
+  /// step() after its checks (command finite, dt finite and >= 0).
+  double step_checked(double command, double dt_s);
+
   ActuatorParams p_;
   std::string channel_;
   double x_ = 0.0;
+  // expm1(-dt / tau) of the last dt (the lag step's factor; engines step with one dt).
+  double decay_dt_s_ = -1.0;
+  double decay_expm1_ = 0.0;
 };
 
 /// Lags of the four channels, seconds.
@@ -127,6 +134,10 @@ struct ActuatorSet {
   /// deflections and thrust. All commands are checked before any channel moves,
   /// so a throw (naming the channel) leaves every channel unchanged.
   Controls step(const Controls& command, double dt_s);
+  /// step() for a caller that has made its checks: every command finite and
+  /// dt_s finite and >= 0 (control::AircraftChain checks each command against
+  /// its limits first). The same result as step() for such arguments.
+  Controls step_prechecked(const Controls& command, double dt_s);
 
   Controls position() const;
   void reset(const Controls& position);

@@ -51,40 +51,87 @@ AircraftChain::AircraftChain(std::shared_ptr<const aero::AeroModel> model, const
       actuators_(std::move(actuators)),
       command_(std::move(command)),
       gust_(std::move(gust)),
-      held_(actuators_.position()) {}
+      held_(actuators_.position()) {
+  if (!command_) throw std::invalid_argument("AircraftChain: empty command source");
+  cache_limits();
+}
+
+AircraftChain::AircraftChain(std::shared_ptr<const aero::AeroModel> model, const aero::SixDofParams& params,
+                             aero::ActuatorSet actuators, OpenLoopCommand command, GustSource gust)
+    : model_(std::move(model)),
+      k_(params),
+      actuators_(std::move(actuators)),
+      open_loop_(std::move(command)),
+      gust_(std::move(gust)),
+      held_(actuators_.position()) {
+  if (!open_loop_) throw std::invalid_argument("AircraftChain: empty command source");
+  cache_limits();
+}
+
+void AircraftChain::cache_limits() {
+  const aero::Actuator* act[4] = {&actuators_.elevator, &actuators_.aileron, &actuators_.rudder, &actuators_.thrust};
+  for (size_t i = 0; i < 4; ++i) {
+    min_[i] = act[i]->params().min;
+    max_[i] = act[i]->params().max;
+  }
+}
 
 void AircraftChain::begin_step(double t_s, double dt_s, const aero::RigidBodyState& s) {
-  const aero::Controls command = command_(t_s, s);
+  apply_command(t_s, dt_s, command_ ? command_(t_s, s) : open_loop_(t_s));
+  if (gust_) {
+    const Eigen::Matrix3d R_NB = s.q_NB.normalized().toRotationMatrix();
+    const double V = (s.v_B_m_s - R_NB.transpose() * k_.params.wind_N_m_s).norm();
+    k_.params.gust_B_m_s = gust_(dt_s, V, s.altitude_m());
+  }
+}
+
+void AircraftChain::begin_step(double t_s, double dt_s, const Eigen::Matrix3d& R_NB, const Eigen::Vector3d& v_B_m_s,
+                               double altitude_m) {
+  if (command_) throw std::logic_error("AircraftChain::begin_step(R_NB): the command source reads the state");
+  apply_command(t_s, dt_s, open_loop_(t_s));
+  if (gust_) {
+    const double V = (v_B_m_s - R_NB.transpose() * k_.params.wind_N_m_s).norm();
+    k_.params.gust_B_m_s = gust_(dt_s, V, altitude_m);
+  }
+}
+
+void AircraftChain::apply_command(double t_s, double dt_s, const aero::Controls& command) {
   const Eigen::Vector4d c = command.as_vector();
-  const aero::Actuator* act[4] = {&actuators_.elevator, &actuators_.aileron, &actuators_.rudder, &actuators_.thrust};
+  // Every channel within its limits (false for NaN): no saturation to track.
+  bool inside = true;
+  for (int i = 0; i < 4; ++i) inside &= (c(i) >= min_[static_cast<size_t>(i)]) & (c(i) <= max_[static_cast<size_t>(i)]);
+  if (inside) {
+    saturated_s_.fill(0.0);
+  } else {
+    check_saturation(t_s, dt_s, c);
+  }
+  // A bad dt: ActuatorSet::step names it; otherwise the commands are checked.
+  held_ = dt_s >= 0.0 && std::isfinite(dt_s) ? actuators_.step_prechecked(command, dt_s) : actuators_.step(command, dt_s);
+}
+
+void AircraftChain::check_saturation(double t_s, double dt_s, const Eigen::Vector4d& c) {
   for (int i = 0; i < 4; ++i) {
     if (!std::isfinite(c(i))) {
       throw std::domain_error("controller output not finite: command " + std::string(kChannel[i]) + " = " +
                               num(c(i)) + " at t = " + num(t_s) + " s");
     }
-    const aero::ActuatorParams& p = act[i]->params();
-    const bool out = c(i) > p.max || c(i) < p.min;
+    const size_t k = static_cast<size_t>(i);
+    const bool out = c(i) > max_[k] || c(i) < min_[k];
     if (!out) {
-      saturated_s_[static_cast<size_t>(i)] = 0.0;
+      saturated_s_[k] = 0.0;
       continue;
     }
-    if (saturated_s_[static_cast<size_t>(i)] == 0.0) saturated_since_s_[static_cast<size_t>(i)] = t_s;
-    saturated_s_[static_cast<size_t>(i)] += dt_s;
+    if (saturated_s_[k] == 0.0) saturated_since_s_[k] = t_s;
+    saturated_s_[k] += dt_s;
     // 1e-9 relative: a saturation of exactly max_saturation_s (a whole number of steps) does not trip.
-    if (saturated_s_[static_cast<size_t>(i)] > guards_.max_saturation_s * (1.0 + 1e-9)) {
-      const bool hi = c(i) > p.max;
+    if (saturated_s_[k] > guards_.max_saturation_s * (1.0 + 1e-9)) {
+      const bool hi = c(i) > max_[k];
       throw std::domain_error("controller output saturated: command " + std::string(kChannel[i]) + " = " +
-                              shown(i, c(i)) + " beyond the " + (hi ? "max " : "min ") + shown(i, hi ? p.max : p.min) +
-                              " since t = " + num(saturated_since_s_[static_cast<size_t>(i)]) +
+                              shown(i, c(i)) + " beyond the " + (hi ? "max " : "min ") + shown(i, hi ? max_[k] : min_[k]) +
+                              " since t = " + num(saturated_since_s_[k]) +
                               " s, longer than max_saturation_s = " + num(guards_.max_saturation_s) + " s, at t = " +
                               num(t_s) + " s");
     }
-  }
-  held_ = actuators_.step(command, dt_s);
-  if (gust_) {
-    const Eigen::Matrix3d R_NB = s.q_NB.normalized().toRotationMatrix();
-    const double V = (s.v_B_m_s - R_NB.transpose() * k_.params.wind_N_m_s).norm();
-    k_.params.gust_B_m_s = gust_(dt_s, V, s.altitude_m());
   }
 }
 

@@ -28,6 +28,8 @@ namespace control {
 
 /// Commanded controls (before the actuators) at time t, given the state.
 using CommandSource = std::function<aero::Controls(double t_s, const aero::RigidBodyState& state)>;
+/// Commanded controls that depend on time alone (open loop: an input schedule, no controller).
+using OpenLoopCommand = std::function<aero::Controls(double t_s)>;
 /// Gust velocity of the air mass in B for a step of dt at airspeed V and altitude h.
 using GustSource = std::function<Eigen::Vector3d(double dt_s, double V_m_s, double altitude_m)>;
 
@@ -36,12 +38,26 @@ class AircraftChain {
   /// params carries the mass properties, gravity and steady wind.
   AircraftChain(std::shared_ptr<const aero::AeroModel> model, const aero::SixDofParams& params,
                 aero::ActuatorSet actuators, CommandSource command, GustSource gust = {});
+  /// The same with an open-loop command: command_reads_state() is false, so an
+  /// engine holding the attitude as a matrix may start steps without forming
+  /// the state's quaternion (begin_step with R_NB).
+  AircraftChain(std::shared_ptr<const aero::AeroModel> model, const aero::SixDofParams& params,
+                aero::ActuatorSet actuators, OpenLoopCommand command, GustSource gust = {});
 
   /// Starts the step [t, t + dt] at state s (see the timing convention).
   /// Throws std::domain_error (engines turn it into the run's status) when the
   /// command of a channel is not finite, or has stayed outside its actuator's
   /// limits for longer than guards().max_saturation_s (control/run_guards.h).
   void begin_step(double t_s, double dt_s, const aero::RigidBodyState& s);
+  /// begin_step for an open-loop chain at a state given by its velocity v_B,
+  /// altitude and attitude R_NB (3x3, orthonormal), as the Bullet plugin reads
+  /// it: the same command, actuators and gust sample as begin_step(t, dt, s)
+  /// (the gust's airspeed from R_NB: equal to rounding). Throws std::logic_error
+  /// when command_reads_state(), and what begin_step(t, dt, s) throws.
+  void begin_step(double t_s, double dt_s, const Eigen::Matrix3d& R_NB, const Eigen::Vector3d& v_B_m_s,
+                  double altitude_m);
+  /// True when the command source takes the state (closed loop); false for an OpenLoopCommand.
+  bool command_reads_state() const { return static_cast<bool>(command_); }
 
   /// Runtime guards (control/run_guards.h); set before the run.
   void set_guards(const RunGuards& guards) { guards_ = guards; }
@@ -75,7 +91,14 @@ class AircraftChain {
   std::shared_ptr<const aero::AeroModel> model_;
   aero::RigidBodyConstants k_;
   aero::ActuatorSet actuators_;
-  CommandSource command_;
+  /// Throws for a non-finite or too long saturated command, then steps the actuators.
+  void apply_command(double t_s, double dt_s, const aero::Controls& command);
+  /// apply_command's checks for a command with a channel outside its limits (or not finite).
+  void check_saturation(double t_s, double dt_s, const Eigen::Vector4d& c);
+  void cache_limits();                   // min_, max_ from the actuators
+  std::array<double, 4> min_{}, max_{};  // the actuators' position limits, per channel
+  CommandSource command_;          // closed loop, or empty
+  OpenLoopCommand open_loop_;      // open loop (when command_ is empty)
   GustSource gust_;
   aero::Controls held_;
   RunGuards guards_;

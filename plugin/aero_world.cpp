@@ -1,12 +1,13 @@
 #include "plugin/aero_world.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <mutex>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
+
+#include "plugin/aero_world_registry.h"
+#include "plugin/body_state_reader.h"
 
 namespace plugin {
 
@@ -17,25 +18,6 @@ namespace {
 struct PreTickSlot : btDynamicsWorld {
   static btInternalTickCallback get(const btDynamicsWorld& w) { return w.*(&PreTickSlot::m_internalPreTickCallback); }
 };
-
-// Which AeroWorld serves which Bullet world (the world user pointer stays the user's).
-std::mutex& registry_mutex() {
-  static std::mutex m;
-  return m;
-}
-std::vector<std::pair<const btDynamicsWorld*, AeroWorld*>>& registry() {
-  static std::vector<std::pair<const btDynamicsWorld*, AeroWorld*>> r;
-  return r;
-}
-// Bumped (under the mutex) on every registry change. A thread's cached
-// (world -> AeroWorld) pair is valid while the count is the one it was read at.
-std::atomic<unsigned long long> registry_generation{1};
-struct RegistryCache {
-  unsigned long long generation = 0;
-  const btDynamicsWorld* world = nullptr;
-  AeroWorld* self = nullptr;
-};
-thread_local RegistryCache registry_cache;
 
 constexpr int kGyroBits =
     BT_ENABLE_GYROSCOPIC_FORCE_EXPLICIT | BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_WORLD | BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY;
@@ -50,65 +32,6 @@ int gyro_flag(GyroscopicMode mode) {
   return BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY;
 }
 
-// x * 0 is 0 for a finite x and NaN for an infinite or NaN x, so a sum of
-// such products is NaN exactly when a term is not finite (no branch per term).
-bool finite(const aero::RigidBodyState& x) {
-  const double z = (x.p_N_m * 0.0).sum() + (x.q_NB.coeffs() * 0.0).sum() + (x.v_B_m_s * 0.0).sum() +
-                   (x.w_B_rad_s * 0.0).sum();
-  return z == z;
-}
-// R_NB is not tested itself: column i of R_UB (R_NB is a signed permutation
-// of its rows) enters v_B(i) = sum_j R_UB(j, i) v_U(j), and a non-finite entry
-// makes that sum non-finite whatever v_U is (inf * 0 = NaN, inf * v = +-inf,
-// NaN * v = NaN). So finite p, v_B, w_B imply a finite R_NB.
-bool finite(const BodyState& x) {
-  const double z = (x.p_N_m * 0.0).sum() + (x.v_B_m_s * 0.0).sum() + (x.w_B_rad_s * 0.0).sum();
-  return z == z;
-}
-bool finite(const Wrench& w) {
-  const double z = (w.F_B_N * 0.0).sum() + (w.M_B_N_m * 0.0).sum();
-  return z == z;
-}
-
-// btMatrix3x3 (rows) to Eigen.
-Eigen::Matrix3d basis_of(const btMatrix3x3& m) {
-  Eigen::Matrix3d R;
-  R << m[0][0], m[0][1], m[0][2], m[1][0], m[1][1], m[1][2], m[2][0], m[2][1], m[2][2];
-  return R;
-}
-
-std::string vec(const Eigen::Vector3d& v) {
-  std::ostringstream os;
-  os.precision(6);
-  os << "(" << v.x() << ", " << v.y() << ", " << v.z() << ")";
-  return os.str();
-}
-
-// The state of a body from its Bullet transform (p_U, R_UP) and velocities
-// (in U): R_UB = R_UP R_BP^T (R_BP nullptr: identity, Ixz = 0), returned for
-// the forces; R_NB = R_NU R_UB, column by column with the exact WorldFrame::
-// to_ned; v_B = R_UB^T v_U, w_B = R_UB^T w_U. No quaternion is formed.
-BodyState read_state(const WorldFrame& f, const btRigidBody& b, const Eigen::Matrix3d* R_BP, Eigen::Matrix3d& R_UB) {
-  BodyState x;
-  const btTransform& T = b.getWorldTransform();
-  x.p_N_m = f.position_to_ned(T.getOrigin());
-  R_UB = basis_of(T.getBasis());  // R_UP
-  if (R_BP) R_UB = (R_UB * R_BP->transpose()).eval();
-  for (int i = 0; i < 3; ++i) x.R_NB.col(i) = f.to_ned(btVector3(R_UB(0, i), R_UB(1, i), R_UB(2, i)));
-  const btVector3& v = b.getLinearVelocity();
-  const btVector3& w = b.getAngularVelocity();
-  x.v_B_m_s = R_UB.transpose() * Eigen::Vector3d(v.x(), v.y(), v.z());
-  x.w_B_rad_s = R_UB.transpose() * Eigen::Vector3d(w.x(), w.y(), w.z());
-  return x;
-}
-
-BodyState read_state(const WorldFrame& f, const btRigidBody& b, const Eigen::Quaterniond& q_BP) {
-  const bool identity = q_BP.coeffs() == Eigen::Quaterniond::Identity().coeffs();
-  const Eigen::Matrix3d R_BP = q_BP.normalized().toRotationMatrix();
-  Eigen::Matrix3d R_UB;
-  return read_state(f, b, identity ? nullptr : &R_BP, R_UB);
-}
-
 // Solid uniform box with principal moments I_P: I_x = m/3 (b^2 + c^2), cyclic.
 Eigen::Vector3d equivalent_box(double m, const Eigen::Vector3d& I) {
   Eigen::Vector3d h(I.y() + I.z() - I.x(), I.x() + I.z() - I.y(), I.x() + I.y() - I.z());
@@ -117,6 +40,10 @@ Eigen::Vector3d equivalent_box(double m, const Eigen::Vector3d& I) {
 }
 
 }  // namespace
+
+using detail::finite;
+using detail::read_state;
+using detail::vec;
 
 const char* to_string(GyroscopicMode mode) {
   switch (mode) {
@@ -132,13 +59,7 @@ AeroWorld::AeroWorld(btDiscreteDynamicsWorld& world, UpAxis up, double g_m_s2, b
     : world_(world), frame_(up), g_m_s2_(g_m_s2) {
   if (!std::isfinite(g_m_s2) || g_m_s2 < 0.0)
     throw std::invalid_argument("AeroWorld: gravity must be finite and >= 0 m/s^2, got " + std::to_string(g_m_s2));
-  {
-    std::lock_guard<std::mutex> lock(registry_mutex());
-    for (const auto& e : registry())
-      if (e.first == &world) throw std::logic_error("AeroWorld: this btDiscreteDynamicsWorld already has an AeroWorld");
-    registry().emplace_back(&world, this);
-    registry_generation.fetch_add(1, std::memory_order_release);
-  }
+  detail::register_aero_world(world, *this);
   chained_ = PreTickSlot::get(world);
   world.setInternalTickCallback(&AeroWorld::pre_tick, world.getWorldUserInfo(), true);
   if (set_world_gravity) world.setGravity(frame_.gravity_world(g_m_s2));
@@ -149,10 +70,7 @@ AeroWorld::~AeroWorld() {
   aircraft_.clear();
   hot_.clear();
   if (callback_installed()) world_.setInternalTickCallback(chained_, world_.getWorldUserInfo(), true);
-  std::lock_guard<std::mutex> lock(registry_mutex());
-  auto& r = registry();
-  r.erase(std::remove_if(r.begin(), r.end(), [this](const auto& e) { return e.second == this; }), r.end());
-  registry_generation.fetch_add(1, std::memory_order_release);
+  detail::unregister_aero_world(*this);
 }
 
 bool AeroWorld::callback_installed() const { return PreTickSlot::get(world_) == &AeroWorld::pre_tick; }
@@ -240,6 +158,7 @@ int AeroWorld::attach(Aircraft a) {
 void AeroWorld::rebuild_hot() {
   hot_.clear();
   hot_.reserve(aircraft_.size());
+  std::vector<const void*> keys;  // batch group g evaluates the providers of key keys[g]
   for (auto& [id, a] : aircraft_) {  // ascending id, like the map
     Hot h;
     h.body = a.body;
@@ -247,8 +166,15 @@ void AeroWorld::rebuild_hot() {
     h.id = id;
     h.principal_is_body = a.q_BP.coeffs() == Eigen::Quaterniond::Identity().coeffs();
     h.R_BP = a.q_BP.normalized().toRotationMatrix();
+    if (const void* key = h.provider->batch_key()) {
+      const auto it = std::find(keys.begin(), keys.end(), key);
+      h.group = static_cast<int>(it - keys.begin());
+      if (it == keys.end()) keys.push_back(key);
+    }
     hot_.push_back(h);
   }
+  batches_.clear();
+  batches_.resize(keys.size());
 }
 
 void AeroWorld::detach(Aircraft& a) {
@@ -325,87 +251,6 @@ void AeroWorld::check_contacts() {
       return;
     }
   }
-}
-
-void AeroWorld::pre_tick(btDynamicsWorld* world, btScalar dt) {
-  RegistryCache& c = registry_cache;
-  const unsigned long long gen = registry_generation.load(std::memory_order_acquire);
-  if (c.generation != gen || c.world != world) {
-    std::lock_guard<std::mutex> lock(registry_mutex());
-    c.generation = registry_generation.load(std::memory_order_relaxed);
-    c.world = world;
-    c.self = nullptr;
-    for (const auto& e : registry())
-      if (e.first == world) c.self = e.second;
-  }
-  AeroWorld* self = c.self;
-  if (!self) return;
-  self->on_pre_tick(dt);
-  if (self->chained_) self->chained_(world, dt);
-}
-
-void AeroWorld::on_pre_tick(btScalar dt) noexcept {
-  in_step_ = true;
-  try {
-    check_contacts();
-  } catch (...) {  // std::bad_alloc from a message: keep Bullet clean
-    fail("AeroWorld: exception while checking contacts", -1);
-  }
-  // One pass over the aircraft: net force of this substep = gravity + wrench,
-  // whatever was accumulated before. A failure in any aircraft zeroes the
-  // wrenches of ALL aircraft in this substep: the ones already done are reset
-  // to gravity only (rare path), the later ones get gravity only (!status_.ok).
-  const bool ok_before = status_.ok;
-  for (Hot& a : hot_) {
-    btRigidBody& b = *a.body;
-    if (!b.isInWorld()) continue;
-    b.clearForces();
-    b.applyGravity();
-    if (!status_.ok) continue;
-    const int id = a.id;
-    try {
-      Eigen::Matrix3d R_UB;
-      const BodyState x = read_state(frame_, b, a.principal_is_body ? nullptr : &a.R_BP, R_UB);
-      if (!finite(x)) {
-        fail("aircraft " + std::to_string(id) + ": non-finite state from Bullet: p_N = " + vec(x.p_N_m) +
-                 " m, v_B = " + vec(x.v_B_m_s) + " m/s, w_B = " + vec(x.w_B_rad_s) + " rad/s",
-             id);
-        continue;
-      }
-      const Wrench w = a.provider->wrench_B(t_s_, dt, x);
-      if (!finite(w)) {
-        fail("aircraft " + std::to_string(id) + ": wrench provider returned a non-finite wrench F_B = " +
-                 vec(w.F_B_N) + " N, M_B = " + vec(w.M_B_N_m) + " N m",
-             id);
-        continue;
-      }
-      const Eigen::Vector3d F_U = R_UB * w.F_B_N, M_U = R_UB * w.M_B_N_m;
-      b.applyCentralForce(btVector3(F_U.x(), F_U.y(), F_U.z()));
-      b.applyTorque(btVector3(M_U.x(), M_U.y(), M_U.z()));
-    } catch (const std::exception& e) {
-      fail("aircraft " + std::to_string(id) + ": wrench provider threw: " + e.what(), id);
-    } catch (...) {
-      fail("aircraft " + std::to_string(id) + ": wrench provider threw a non-std exception", id);
-    }
-  }
-  if (ok_before && !status_.ok) {
-    for (Hot& a : hot_) {
-      btRigidBody& b = *a.body;
-      if (!b.isInWorld()) continue;
-      b.clearForces();
-      b.applyGravity();
-    }
-  }
-  // Time as t_base + k dt over each run of equal substeps: one rounding, so
-  // 120 substeps of 1/240 s give exactly 0.5 s (a running sum gives 0.49999...).
-  if (dt != run_dt_) {
-    run_t0_ = t_s_;
-    run_dt_ = dt;
-    run_k_ = 0;
-  }
-  t_s_ = run_t0_ + static_cast<double>(++run_k_) * run_dt_;
-  ++substeps_;
-  in_step_ = false;
 }
 
 }  // namespace plugin

@@ -74,6 +74,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <array>
+#include <exception>
 #include <map>
 #include <memory>
 #include <string>
@@ -212,10 +214,25 @@ class AeroWorld {
     int id = -1;
     bool principal_is_body = true;       // q_BP == identity (Ixz = 0): R_BP = I, skipped
     Eigen::Matrix3d R_BP = Eigen::Matrix3d::Identity();
+    int group = -1;                      // index in batches_ (providers of one batch key), -1: unbatched
+  };
+  /// The aircraft of one batch key collected in the current substep (up to
+  /// kLanes; evaluated and applied when full and at the end of the pass).
+  struct PendingBatch {
+    struct Slot {
+      Hot* hot = nullptr;
+      BodyState x;          // the state the provider began the substep with
+      Eigen::Matrix3d R_UB;  // for the force's rotation to U
+    };
+    aero::WrenchBatch batch;
+    std::array<Slot, aero::WrenchBatch::kLanes> slots;
   };
 
   static void pre_tick(btDynamicsWorld* world, btScalar dt);
   void on_pre_tick(btScalar dt) noexcept;
+  void apply(const Hot& a, const Eigen::Matrix3d& R_UB, const Wrench& w);  // R_UB w, or a failure if not finite
+  void finish_batch(PendingBatch& p);
+  void fail_threw(int id, const std::exception* e);  // e nullptr: a non-std exception
   void fail(const std::string& reason, int id, int other = -1);
   int attach(Aircraft a);
   void detach(Aircraft& a);
@@ -229,6 +246,7 @@ class AeroWorld {
   btInternalTickCallback chained_ = nullptr;
   std::map<int, Aircraft> aircraft_;
   std::vector<Hot> hot_;  // one per aircraft, ascending id (see Hot)
+  std::vector<PendingBatch> batches_;  // one per batch key among hot_'s providers
   int next_id_ = 0;
   RunStatus status_;
   double t_s_ = 0.0;          // start of the next substep

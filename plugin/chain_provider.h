@@ -3,11 +3,22 @@
 // same commands, actuators, gusts and aero model as the native and linear
 // engines (control/aircraft_chain.h).
 //
-// Per substep: chain.begin_step(t, dt, state.rigid_body_state()) (commands and
-// controllers see the state with its quaternion, as on the other engines), then
-// chain.wrench(v_B, w_B, altitude, R_NB): the wrench of chain.evaluate() with
-// Bullet's own attitude matrix, without the state derivative Bullet does not use
-// (equal to chain.evaluate(state).F_B_N / M_B_N_m to rounding).
+// Per substep: chain.begin_step(t, dt, state) (a closed-loop command source
+// sees the state with its quaternion, as on the other engines; an open-loop
+// chain starts the step from Bullet's R_NB without forming the quaternion),
+// then the wrench of chain.evaluate() at Bullet's attitude matrix, without the
+// state derivative Bullet does not use (chain.wrench: equal to
+// chain.evaluate(state).F_B_N / M_B_N_m to rounding).
+//
+// Batched: when the chain's model is an aero::CoefficientModel and the CPU
+// runs the lane-parallel kernel (aero::wrench_batch_vectorized()), the
+// provider's batch key is the model, so AeroWorld evaluates the wrenches of
+// all aircraft sharing that model eight at a time
+// (aero/six_dof_wrench_batch.h: the same equations, libmvec's atan, asin and
+// pow; equal to chain.wrench to ~1e-15 relative). A lane the kernel leaves
+// (no airspeed, flying backwards, above the troposphere, a non-finite state)
+// is evaluated by chain.wrench, which gives the value or its exact error.
+#include "aero/coefficient_model.h"
 #include "control/aircraft_chain.h"
 #include "plugin/wrench_provider.h"
 
@@ -15,15 +26,48 @@ namespace plugin {
 
 class ChainProvider final : public WrenchProvider {
  public:
-  explicit ChainProvider(control::AircraftChain& chain) : chain_(chain) {}
+  explicit ChainProvider(control::AircraftChain& chain)
+      : chain_(chain),
+        batch_model_(aero::wrench_batch_vectorized() ? dynamic_cast<const aero::CoefficientModel*>(&chain.model())
+                                                     : nullptr) {}
+
   Wrench wrench_B(double t_s, double dt_s, const BodyState& state) override {
-    chain_.begin_step(t_s, dt_s, state.rigid_body_state());
+    begin(t_s, dt_s, state);
+    return scalar_wrench(state);
+  }
+
+  const void* batch_key() const override { return batch_model_; }
+  void begin_batched(double t_s, double dt_s, const BodyState& state, aero::WrenchBatch& batch, int lane) override {
+    begin(t_s, dt_s, state);
+    batch.set_lane(lane, state.v_B_m_s, state.w_B_rad_s, state.altitude_m(), state.R_NB, chain_.deflections(),
+                   chain_.constants());
+  }
+  void evaluate_batch(aero::WrenchBatch& batch) const override { aero::coefficient_wrench_batch(*batch_model_, batch); }
+  Wrench finish_batched(const aero::WrenchBatch& batch, int lane, const BodyState& state) override {
+    if (!batch.vector_ok[lane]) return scalar_wrench(state);
+    Wrench w;
+    for (int j = 0; j < 3; ++j) {
+      w.F_B_N(j) = batch.F_B_N[j][lane];
+      w.M_B_N_m(j) = batch.M_B_N_m[j][lane];
+    }
+    return w;
+  }
+
+ private:
+  void begin(double t_s, double dt_s, const BodyState& state) {
+    if (chain_.command_reads_state()) {
+      chain_.begin_step(t_s, dt_s, state.rigid_body_state());
+    } else {
+      chain_.begin_step(t_s, dt_s, state.R_NB, state.v_B_m_s, state.altitude_m());
+    }
+  }
+  Wrench scalar_wrench(const BodyState& state) const {
     const aero::SixDofWrench w = chain_.wrench(state.v_B_m_s, state.w_B_rad_s, state.altitude_m(), state.R_NB);
     return {w.F_B_N, w.M_B_N_m};
   }
 
- private:
   control::AircraftChain& chain_;
+  const aero::CoefficientModel* batch_model_;  // the batch key; nullptr: not batched
 };
 
 }  // namespace plugin

@@ -6,6 +6,7 @@
 // wind, aero model; design.md "One step, as the data flows"): ChainProvider in
 // plugin/chain_provider.h; tests implement it with closed-form forces.
 #include "aero/six_dof.h"
+#include "aero/six_dof_wrench_batch.h"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -67,6 +68,26 @@ class WrenchProvider {
   /// stops applying wrenches (it never lets an exception through Bullet).
   /// Must not add or remove aircraft or bodies of the world.
   virtual Wrench wrench_B(double t_s, double dt_s, const BodyState& state) = 0;
+
+  // ---- Batched evaluation (optional; ChainProvider uses it for fleets that
+  // share a coefficient model, aero/six_dof_wrench_batch.h). A provider whose
+  // batch_key() is not null is evaluated in three phases instead of
+  // wrench_B: in each substep AeroWorld calls begin_batched for it (in
+  // aircraft order, as it would call wrench_B), collects up to
+  // aero::WrenchBatch::kLanes aircraft of equal key in one batch, calls
+  // evaluate_batch once on one provider of the batch, then finish_batched
+  // for each. The three together must give what wrench_B would (they may
+  // throw, as wrench_B). After a failure in a substep, providers of the same
+  // batch may have begun that substep (begin_batched) without finishing it.
+
+  /// Providers with the same non-null key share a batch. nullptr: wrench_B only.
+  virtual const void* batch_key() const { return nullptr; }
+  /// Phase 1: the step's work before the wrench, then the lane's inputs (batch.set_lane(lane, ...)).
+  virtual void begin_batched(double t_s, double dt_s, const BodyState& state, aero::WrenchBatch& batch, int lane);
+  /// Phase 2: the outputs of lanes [0, batch.n) of a batch of providers of this key.
+  virtual void evaluate_batch(aero::WrenchBatch& batch) const;
+  /// Phase 3: the wrench of `lane` (its state again as `state`) from the evaluated batch.
+  virtual Wrench finish_batched(const aero::WrenchBatch& batch, int lane, const BodyState& state);
 };
 
 }  // namespace plugin

@@ -8,6 +8,8 @@
 #include "aero/perturbation_model.h"
 #include "aero/rk4.h"
 #include "aero/rotation.h"
+#include "aero/six_dof_wrench.h"
+#include "aero/six_dof_wrench_batch.h"
 #include "aero/trim.h"
 
 namespace {
@@ -38,6 +40,46 @@ void BM_AeroWrench(benchmark::State& st) {
   }
 }
 BENCHMARK(BM_AeroWrench);
+
+// The Bullet plugin's wrench of eight aircraft at the trim (rates nudged each
+// iteration): aero::six_dof_wrench eight times (scalar) against one
+// aero::coefficient_wrench_batch of eight lanes. Counter per_aircraft = time / 8.
+void BM_SixDofWrenchScalarX8(benchmark::State& st) {
+  const Setup& s = setup();
+  const aero::RigidBodyState& x = s.trim.point.state;
+  const Eigen::Matrix3d R_NB = x.q_NB.toRotationMatrix();
+  Eigen::Vector3d w = x.w_B_rad_s;
+  for (auto _ : st) {
+    for (int i = 0; i < aero::WrenchBatch::kLanes; ++i) {
+      w.x() += 1e-12;
+      benchmark::DoNotOptimize(aero::six_dof_wrench(x.v_B_m_s, w, x.altitude_m(), R_NB, s.trim.controls, s.model, s.k));
+    }
+  }
+  st.counters["per_aircraft"] = benchmark::Counter(8.0 * static_cast<double>(st.iterations()),
+                                                   benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_SixDofWrenchScalarX8);
+
+void BM_SixDofWrenchBatch8(benchmark::State& st) {
+  const Setup& s = setup();
+  if (!aero::wrench_batch_vectorized()) {
+    st.SkipWithError("no AVX-512F on this CPU: the batch takes the scalar path");
+    return;
+  }
+  const aero::RigidBodyState& x = s.trim.point.state;
+  const Eigen::Matrix3d R_NB = x.q_NB.toRotationMatrix();
+  aero::WrenchBatch b;
+  b.n = aero::WrenchBatch::kLanes;
+  for (int i = 0; i < b.n; ++i) b.set_lane(i, x.v_B_m_s, x.w_B_rad_s, x.altitude_m(), R_NB, s.trim.controls, s.k);
+  for (auto _ : st) {
+    for (int i = 0; i < b.n; ++i) b.w_B_rad_s[0][i] += 1e-12;
+    aero::coefficient_wrench_batch(s.model, b);
+    benchmark::DoNotOptimize(b.F_B_N[0][0]);
+  }
+  st.counters["per_aircraft"] = benchmark::Counter(8.0 * static_cast<double>(st.iterations()),
+                                                   benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_SixDofWrenchBatch8);
 
 void BM_SixDofDerivative(benchmark::State& st) {
   const Setup& s = setup();

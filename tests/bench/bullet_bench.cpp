@@ -22,12 +22,14 @@
 //                                provider returning a zero wrench: the Bullet glue
 //                                alone (callback, contact scan, state read B <-> U,
 //                                clear + gravity + wrench per substep).
-//   BM_BulletWithPlugin/N:       each aircraft's provider runs its own
+//   BM_BulletWithPlugin/N:       each aircraft is a plugin::ChainProvider of its own
 //                                control::AircraftChain (coefficient model shared,
 //                                actuators from the aircraft file with lags, a
-//                                constant trim command) and returns the wrench of
-//                                chain.evaluate(state): the full per-substep
-//                                actuator + air data + aero path.
+//                                constant open-loop trim command), as the bullet
+//                                engine runs it: the full per-substep actuator +
+//                                air data + aero path, the wrenches of the fleet
+//                                evaluated eight at a time where the CPU has
+//                                AVX-512 (aero/six_dof_wrench_batch.h).
 //   *AircraftSettings/N:         the same three with plugin/world_settings.h on both
 //                                sides (dbvt velocity prediction 1, no continuous
 //                                AABBs, no motion states): the ratios with
@@ -90,8 +92,7 @@ struct Navion {
 
   control::AircraftChain make_chain() const {
     const aero::Controls u = trim.controls;
-    return control::AircraftChain(model, params, aero::ActuatorSet(ac, kLags, u),
-                                  [u](double, const aero::RigidBodyState&) { return u; });
+    return control::AircraftChain(model, params, aero::ActuatorSet(ac, kLags, u), control::OpenLoopCommand([u](double) { return u; }));
   }
 };
 
@@ -224,22 +225,6 @@ struct ZeroWrench final : plugin::WrenchProvider {
   plugin::Wrench wrench_B(double, double, const plugin::BodyState&) override { return {}; }
 };
 
-// The full per-substep path, as plugin::ChainProvider (which holds a reference
-// to a chain; this one owns it): actuators and gust sampling (begin_step, with
-// the state's quaternion for the command source), then the wrench (air data,
-// aero model, implicit alpha_dot term) at the state with Bullet's R_NB.
-class ChainWrench final : public plugin::WrenchProvider {
- public:
-  explicit ChainWrench(control::AircraftChain chain) : chain_(std::move(chain)), provider_(chain_) {}
-  plugin::Wrench wrench_B(double t_s, double dt_s, const plugin::BodyState& x) override {
-    return provider_.wrench_B(t_s, dt_s, x);
-  }
-
- private:
-  control::AircraftChain chain_;
-  plugin::ChainProvider provider_;
-};
-
 void run_plugin(benchmark::State& st, bool with_aero, bool aircraft_settings) {
   const Navion& nav = navion();
   if (!nav.trim.converged) {
@@ -253,12 +238,15 @@ void run_plugin(benchmark::State& st, bool with_aero, bool aircraft_settings) {
   plugin::AircraftOptions options;
   options.motion_state = !aircraft_settings;
   std::vector<int> ids;
+  std::vector<std::unique_ptr<control::AircraftChain>> chains;
   for (int i = 0; i < n; ++i) {
     std::shared_ptr<plugin::WrenchProvider> p;
-    if (with_aero)
-      p = std::make_shared<ChainWrench>(nav.make_chain());
-    else
+    if (with_aero) {
+      chains.push_back(std::make_unique<control::AircraftChain>(nav.make_chain()));
+      p = std::make_shared<plugin::ChainProvider>(*chains.back());
+    } else {
       p = std::make_shared<ZeroWrench>();
+    }
     ids.push_back(aw.add_aircraft(nav.ac.mass, x0[static_cast<size_t>(i)], std::move(p), options));
   }
   auto reset = [&] {

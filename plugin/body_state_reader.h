@@ -1,0 +1,73 @@
+#pragma once
+// AeroWorld's internals shared by its setup (aero_world.cpp) and its substep
+// (aero_world_step.cpp): reading an aircraft's state from its Bullet body,
+// and the finiteness tests and vector text of its error messages.
+#include <btBulletDynamicsCommon.h>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <sstream>
+#include <string>
+
+#include "aero/six_dof.h"
+#include "plugin/world_frame.h"
+#include "plugin/wrench_provider.h"
+
+namespace plugin::detail {
+
+// x * 0 is 0 for a finite x and NaN for an infinite or NaN x, so a sum of
+// such products is NaN exactly when a term is not finite (no branch per term).
+inline bool finite(const aero::RigidBodyState& x) {
+  const double z = (x.p_N_m * 0.0).sum() + (x.q_NB.coeffs() * 0.0).sum() + (x.v_B_m_s * 0.0).sum() +
+                   (x.w_B_rad_s * 0.0).sum();
+  return z == z;
+}
+// R_NB is not tested itself: column i of R_UB (R_NB is a signed permutation
+// of its rows) enters v_B(i) = sum_j R_UB(j, i) v_U(j), and a non-finite entry
+// makes that sum non-finite whatever v_U is (inf * 0 = NaN, inf * v = +-inf,
+// NaN * v = NaN). So finite p, v_B, w_B imply a finite R_NB.
+inline bool finite(const BodyState& x) {
+  const double z = (x.p_N_m * 0.0).sum() + (x.v_B_m_s * 0.0).sum() + (x.w_B_rad_s * 0.0).sum();
+  return z == z;
+}
+inline bool finite(const Wrench& w) {
+  const double z = (w.F_B_N * 0.0).sum() + (w.M_B_N_m * 0.0).sum();
+  return z == z;
+}
+
+inline std::string vec(const Eigen::Vector3d& v) {
+  std::ostringstream os;
+  os.precision(6);
+  os << "(" << v.x() << ", " << v.y() << ", " << v.z() << ")";
+  return os.str();
+}
+
+/// The state of a body from its Bullet transform (p_U, R_UP) and velocities
+/// (in U): R_UB = R_UP R_BP^T (R_BP nullptr: identity, Ixz = 0), returned for
+/// the forces; R_NB = R_NU R_UB, column by column with the exact WorldFrame::
+/// to_ned; v_B = R_UB^T v_U, w_B = R_UB^T w_U. No quaternion is formed.
+inline void read_state(const WorldFrame& f, const btRigidBody& b, const Eigen::Matrix3d* R_BP, BodyState& x,
+                       Eigen::Matrix3d& R_UB) {
+  const btTransform& T = b.getWorldTransform();
+  x.p_N_m = f.position_to_ned(T.getOrigin());
+  const btMatrix3x3& m = T.getBasis();  // R_UP, rows
+  R_UB << m[0][0], m[0][1], m[0][2], m[1][0], m[1][1], m[1][2], m[2][0], m[2][1], m[2][2];
+  if (R_BP) R_UB = (R_UB * R_BP->transpose()).eval();
+  for (int i = 0; i < 3; ++i) x.R_NB.col(i) = f.to_ned(btVector3(R_UB(0, i), R_UB(1, i), R_UB(2, i)));
+  const btVector3& v = b.getLinearVelocity();
+  const btVector3& w = b.getAngularVelocity();
+  x.v_B_m_s = R_UB.transpose() * Eigen::Vector3d(v.x(), v.y(), v.z());
+  x.w_B_rad_s = R_UB.transpose() * Eigen::Vector3d(w.x(), w.y(), w.z());
+}
+
+inline BodyState read_state(const WorldFrame& f, const btRigidBody& b, const Eigen::Quaterniond& q_BP) {
+  const bool identity = q_BP.coeffs() == Eigen::Quaterniond::Identity().coeffs();
+  const Eigen::Matrix3d R_BP = q_BP.normalized().toRotationMatrix();
+  BodyState x;
+  Eigen::Matrix3d R_UB;
+  read_state(f, b, identity ? nullptr : &R_BP, x, R_UB);
+  return x;
+}
+
+}  // namespace plugin::detail

@@ -1,0 +1,159 @@
+// AeroWorld's batched wrench path (plugin/wrench_provider.h "Batched
+// evaluation", plugin/chain_provider.h) against its unbatched path: the same
+// fleet flown twice in Bullet, once with ChainProvider (wrenches of aircraft
+// sharing a coefficient model evaluated eight at a time) and once with the
+// same chains behind a provider that has no batch key (each wrench through
+// chain.wrench, the scalar six_dof_wrench). The reference is the unbatched run;
+// the two may differ only by the few ulp of libmvec's atan/asin/pow
+// (aero/six_dof_wrench_batch.h), so the trajectories must agree to rounding.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "aero/aircraft_loader.h"
+#include "aero/coefficient_model.h"
+#include "aero/input_signal.h"
+#include "aero/trim.h"
+#include "tests/plugin/bullet_test_world.h"
+#include "control/aircraft_chain.h"
+#include "plugin/aero_world.h"
+#include "plugin/chain_provider.h"
+#include "tests/test_constants.h"
+
+namespace {
+
+constexpr double kDt = 1.0 / 240.0;
+
+// The chain behind a provider without a batch key: the unbatched path.
+class Unbatched final : public plugin::WrenchProvider {
+ public:
+  explicit Unbatched(control::AircraftChain& chain) : inner_(chain) {}
+  plugin::Wrench wrench_B(double t, double dt, const plugin::BodyState& x) override { return inner_.wrench_B(t, dt, x); }
+
+ private:
+  plugin::ChainProvider inner_;
+};
+
+struct Fleet {
+  aero::Aircraft ac = aero::load_aircraft(kWorlds + "/aircraft/navion.yaml");
+  std::shared_ptr<const aero::AeroModel> model = std::make_shared<aero::CoefficientModel>(ac);
+  // A second type: the Navion with a 10 % stronger elevator (its own batch).
+  std::shared_ptr<const aero::AeroModel> model_b = [this] {
+    aero::Aircraft b = ac;
+    b.coefficients->Cmde *= 1.1;
+    return std::make_shared<aero::CoefficientModel>(b);
+  }();
+  aero::SixDofParams params = [this] {
+    aero::SixDofParams p;
+    p.mass = ac.mass;
+    return p;
+  }();
+  aero::TrimResult trim = aero::trim(ac, *model, params, aero::reference_trim_request(ac));
+};
+
+const Fleet& fleet() {
+  static const Fleet f;
+  return f;
+}
+
+struct FleetRun {
+  std::vector<aero::RigidBodyState> final_states;
+  plugin::RunStatus status;
+};
+
+// n aircraft 60 m apart (aircraft i of type B when i % 3 == 2), each with its
+// own elevator doublet (amplitude growing with i) through lagged actuators,
+// flown for `steps` ticks. `spoil`: aircraft index whose initial speed is 0
+// (its wrench cannot be evaluated).
+FleetRun fly(int n, bool batched, long steps, int spoil = -1) {
+  const Fleet& f = fleet();
+  test_bullet::Bullet b;
+  plugin::AeroWorld aw(b.world, plugin::UpAxis::Z, f.params.g_m_s2);
+  std::vector<std::unique_ptr<control::AircraftChain>> chains;
+  std::vector<int> ids;
+  for (int i = 0; i < n; ++i) {
+    const aero::Controls u0 = f.trim.controls;
+    const double amp = 0.01 * (1 + i);
+    control::OpenLoopCommand cmd = [u0, amp](double t) {
+      aero::Controls u = u0;
+      u.delta_e_rad += t < 0.5 ? 0.0 : t < 1.0 ? amp : t < 1.5 ? -amp : 0.0;
+      return u;
+    };
+    chains.push_back(std::make_unique<control::AircraftChain>(i % 3 == 2 ? f.model_b : f.model, f.params,
+                                                              aero::ActuatorSet(f.ac, {0.05, 0.05, 0.05, 0.5}, u0),
+                                                              std::move(cmd)));
+    aero::RigidBodyState x = f.trim.point.state;
+    x.p_N_m += Eigen::Vector3d(60.0 * i, 0.0, 0.0);
+    if (i == spoil) x.v_B_m_s.setZero();
+    std::shared_ptr<plugin::WrenchProvider> p;
+    if (batched) {
+      p = std::make_shared<plugin::ChainProvider>(*chains.back());
+    } else {
+      p = std::make_shared<Unbatched>(*chains.back());
+    }
+    ids.push_back(aw.add_aircraft(f.ac.mass, x, std::move(p)));
+  }
+  for (long k = 0; k < steps && aw.status().ok; ++k) b.world.stepSimulation(kDt, 1, kDt);
+  FleetRun r;
+  for (int id : ids) r.final_states.push_back(aw.state(id));
+  r.status = aw.status();
+  return r;
+}
+
+TEST(BatchedWrench, ChainProvidersShareABatchKeyPerCoefficientModel) {
+  const Fleet& f = fleet();
+  control::AircraftChain a(f.model, f.params, aero::ActuatorSet(f.ac, {}, f.trim.controls),
+                           control::OpenLoopCommand([](double) { return aero::Controls{}; }));
+  control::AircraftChain c(f.model_b, f.params, aero::ActuatorSet(f.ac, {}, f.trim.controls),
+                           control::OpenLoopCommand([](double) { return aero::Controls{}; }));
+  const plugin::ChainProvider pa(a), pa2(a), pc(c);
+  if (!aero::wrench_batch_vectorized()) {
+    EXPECT_EQ(pa.batch_key(), nullptr);  // no vector kernel: never batched
+    return;
+  }
+  EXPECT_EQ(pa.batch_key(), f.model.get());
+  EXPECT_EQ(pa.batch_key(), pa2.batch_key());
+  EXPECT_NE(pa.batch_key(), pc.batch_key());
+}
+
+TEST(BatchedWrench, AFleetFliesTheSameBatchedAsOneByOne) {
+  if (!aero::wrench_batch_vectorized()) GTEST_SKIP() << "no AVX-512F: ChainProvider never batches";
+  // 19 aircraft: type A 13 (a full batch of 8 and one of 5), type B 6 (one of 6).
+  const long steps = 480;  // 2 s: the doublet and its response
+  const FleetRun ref = fly(19, false, steps), run = fly(19, true, steps);
+  ASSERT_TRUE(ref.status.ok) << ref.status.reason;
+  ASSERT_TRUE(run.status.ok) << run.status.reason;
+  double worst_v = 0.0, worst_w = 0.0;
+  for (size_t i = 0; i < ref.final_states.size(); ++i) {
+    const aero::RigidBodyState &x = run.final_states[i], &y = ref.final_states[i];
+    worst_v = std::max(worst_v, (x.v_B_m_s - y.v_B_m_s).norm());
+    worst_w = std::max(worst_w, (x.w_B_rad_s - y.w_B_rad_s).norm());
+    EXPECT_LT((x.p_N_m - y.p_N_m).norm(), 1e-10) << "aircraft " << i;
+    // The doublet moved the aircraft: the comparison is not of two trims.
+    EXPECT_GT((y.w_B_rad_s - fleet().trim.point.state.w_B_rad_s).norm(), 1e-4) << "aircraft " << i;
+  }
+  std::printf("worst |dv| %.3g m/s, |dw| %.3g rad/s (batched vs one by one)\n", worst_v, worst_w);
+  EXPECT_LT(worst_v, 1e-12);  // measured 9e-16
+  EXPECT_LT(worst_w, 1e-13);  // measured 3e-17
+}
+
+TEST(BatchedWrench, AnAircraftTheKernelCannotEvaluateFailsWithTheScalarPathsMessage) {
+  // Aircraft 5 (in the first batch of type A) starts with no airspeed: the
+  // kernel leaves its lane, chain.wrench throws, and the run stops with the
+  // same status as the unbatched run.
+  const FleetRun ref = fly(12, false, 3, 5), run = fly(12, true, 3, 5);
+  ASSERT_FALSE(ref.status.ok);
+  EXPECT_EQ(run.status.reason, ref.status.reason);
+  EXPECT_EQ(run.status.aircraft_id, 5);
+  EXPECT_EQ(run.status.t_s, ref.status.t_s);
+  EXPECT_NE(run.status.reason.find("airspeed"), std::string::npos) << run.status.reason;
+  // Every aircraft got gravity only in the failing substep, batched or not.
+  for (size_t i = 0; i < ref.final_states.size(); ++i)
+    EXPECT_LT((run.final_states[i].v_B_m_s - ref.final_states[i].v_B_m_s).norm(), 1e-12) << "aircraft " << i;
+}
+
+}  // namespace
