@@ -189,8 +189,14 @@ PreparedRun prepare_run(const aero::Scenario& sc, const RunOverrides& ov) {
     } else {
       command = control::make_command_source(pilot, b.controllers, p.wind_N_m_s);
     }
-    b.chain = std::make_unique<control::AircraftChain>(model, p, make_actuators(a, u0), std::move(command),
-                                                       make_gust(sc.wind.turbulence, sc.wind.turbulence.seed + index, st.dt_s));
+    control::GustSource gust = make_gust(sc.wind.turbulence, sc.wind.turbulence.seed + index, st.dt_s);
+    if (!a.vision.present && b.controllers.empty()) {  // open loop: the Bullet engine needs no quaternion per substep
+      b.chain = std::make_unique<control::AircraftChain>(model, p, make_actuators(a, u0), std::move(pilot),
+                                                         std::move(gust));
+    } else {
+      b.chain = std::make_unique<control::AircraftChain>(model, p, make_actuators(a, u0), std::move(command),
+                                                         std::move(gust));
+    }
     b.chain->set_guards(guards);
     ++index;
     run.bodies.push_back(std::move(b));
