@@ -16,11 +16,12 @@
 #pragma GCC diagnostic pop
 
 // glibc's vector math library (libmvec, x86_64 vector function ABI: 'e' =
-// AVX-512, 'N8' = 8 lanes unmasked, 'v' = one vector argument).
+// AVX-512, 'N8' = 8 lanes unmasked, 'v' = one vector argument). These are its
+// exported names, reserved identifiers by necessity (hence the NOLINTs).
 extern "C" {
-__attribute__((target("avx512f"))) __m512d _ZGVeN8v_atan(__m512d x);
-__attribute__((target("avx512f"))) __m512d _ZGVeN8v_asin(__m512d x);
-__attribute__((target("avx512f"))) __m512d _ZGVeN8vv_pow(__m512d x, __m512d y);
+__attribute__((target("avx512f"))) __m512d _ZGVeN8v_atan(__m512d x);  // NOLINT(bugprone-reserved-identifier)
+__attribute__((target("avx512f"))) __m512d _ZGVeN8v_asin(__m512d x);  // NOLINT(bugprone-reserved-identifier)
+__attribute__((target("avx512f"))) __m512d _ZGVeN8vv_pow(__m512d x, __m512d y);  // NOLINT(bugprone-reserved-identifier)
 }
 
 #define AEROBULLET_WRENCH_BATCH_AVX512 1
@@ -154,7 +155,7 @@ __attribute__((target("avx512f"))) void kernel(const CoefficientModel& model, Wr
   double* dst[6] = {b.F_B_N[0], b.F_B_N[1], b.F_B_N[2], b.M_B_N_m[0], b.M_B_N_m[1], b.M_B_N_m[2]};
   for (int j = 0; j < 6; ++j) {
     // x - x is 0 for a finite x, NaN otherwise: a lane with a non-finite output is left to the scalar path.
-    ok &= _mm512_cmp_pd_mask(out[j] - out[j], k(0.0), _CMP_EQ_OQ);  // NOLINT(hicpp-signed-bitwise)
+    ok &= _mm512_cmp_pd_mask(out[j] - out[j], k(0.0), _CMP_EQ_OQ);
     _mm512_store_pd(dst[j], out[j]);
   }
   for (int i = 0; i < WrenchBatch::kLanes; ++i) b.vector_ok[i] = ((ok >> i) & 1U) != 0;

@@ -99,7 +99,7 @@ void AircraftChain::apply_command(double t_s, double dt_s, const aero::Controls&
   const Eigen::Vector4d c = command.as_vector();
   // Every channel within its limits (false for NaN): no saturation to track.
   bool inside = true;
-  for (int i = 0; i < 4; ++i) inside &= (c(i) >= min_[static_cast<size_t>(i)]) & (c(i) <= max_[static_cast<size_t>(i)]);
+  for (size_t i = 0; i < 4; ++i) inside = inside && c(static_cast<int>(i)) >= min_[i] && c(static_cast<int>(i)) <= max_[i];
   if (inside) {
     saturated_s_.fill(0.0);
   } else {

@@ -61,6 +61,13 @@
 // No CCD is set: a fast aircraft moves v dt per substep (1 m at 240 m/s and
 // 240 Hz) and can pass through thin bodies; ground planes are safe.
 //
+// ---- Batched providers (plugin/wrench_provider.h "Batched evaluation"):
+// providers with the same batch key (ChainProvider: the shared coefficient
+// model) are begun in aircraft order like the others, collected up to
+// aero::WrenchBatch::kLanes per key, evaluated together when a batch is full
+// and at the end of the pass, and their wrenches applied then. Gravity and
+// the clearing come first for every aircraft, so the net force is the same.
+//
 // ---- Frames: see plugin/world_frame.h (U, N, B) and plugin/principal_axes.h (P).
 // A Bullet aircraft body's local frame is P, its origin the CG.
 #include "aero/aircraft.h"

@@ -76,7 +76,8 @@ class WrenchProvider {
   // aircraft order, as it would call wrench_B), collects up to
   // aero::WrenchBatch::kLanes aircraft of equal key in one batch, calls
   // evaluate_batch once on one provider of the batch, then finish_batched
-  // for each. The three together must give what wrench_B would (they may
+  // for each (a batch of one aircraft skips evaluate_batch: its lane comes
+  // with batch.vector_ok[0] == false, for the provider's scalar path). The three together must give what wrench_B would (they may
   // throw, as wrench_B). After a failure in a substep, providers of the same
   // batch may have begun that substep (begin_batched) without finishing it.
 
