@@ -98,8 +98,9 @@ class Actuator {
 
  private:
   friend struct ActuatorSet;
-  /// step() after its checks (command finite, dt finite and >= 0).
-  double step_checked(double command, double dt_s);
+  /// step() after its checks (command finite, dt finite and >= 0). Defined
+  /// (inline) in actuator.cpp, the only file that calls it.
+  inline double step_checked(double command, double dt_s);
 
   ActuatorParams p_;
   std::string channel_;

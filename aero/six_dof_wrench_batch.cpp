@@ -7,7 +7,7 @@
 
 #include "aero/atmosphere.h"
 
-#if defined(__x86_64__)
+#if defined(AEROBULLET_HAVE_LIBMVEC_AVX512)  // set by aero/CMakeLists.txt when libmvec has the AVX-512 functions
 // GCC 12 warns -Wuninitialized inside the AVX-512 intrinsics it inlines
 // (_mm512_undefined_pd, GCC bug 105593, fixed in GCC 13): silenced for the header only.
 #pragma GCC diagnostic push
@@ -24,7 +24,14 @@ __attribute__((target("avx512f"))) __m512d _ZGVeN8v_asin(__m512d x);  // NOLINT(
 __attribute__((target("avx512f"))) __m512d _ZGVeN8vv_pow(__m512d x, __m512d y);  // NOLINT(bugprone-reserved-identifier)
 }
 
-#define AEROBULLET_WRENCH_BATCH_AVX512 1
+// No contraction of a * b + c into FMA (target avx512f allows it), here as
+// well as by the build's -ffp-contract=off: the lanes do the scalar path's
+// roundings (the scalar path is built for baseline x86-64, without FMA).
+#if defined(__clang__)
+#pragma clang fp contract(off)
+#elif defined(__GNUC__)
+#pragma GCC optimize("fp-contract=off")
+#endif
 #endif
 
 namespace aero {
@@ -51,7 +58,7 @@ void WrenchBatch::set_lane(int i, const Eigen::Vector3d& v_B, const Eigen::Vecto
   g_m_s2[i] = p.g_m_s2;
 }
 
-#if defined(AEROBULLET_WRENCH_BATCH_AVX512)
+#if defined(AEROBULLET_HAVE_LIBMVEC_AVX512)
 bool wrench_batch_vectorized() {
   static const bool yes = __builtin_cpu_supports("avx512f");
   return yes;

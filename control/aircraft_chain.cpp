@@ -97,9 +97,12 @@ void AircraftChain::begin_step(double t_s, double dt_s, const Eigen::Matrix3d& R
 
 void AircraftChain::apply_command(double t_s, double dt_s, const aero::Controls& command) {
   const Eigen::Vector4d c = command.as_vector();
-  // Every channel within its limits (false for NaN): no saturation to track.
+  // Every channel finite and within its limits (limits may be infinite): no saturation to track.
   bool inside = true;
-  for (size_t i = 0; i < 4; ++i) inside = inside && c(static_cast<int>(i)) >= min_[i] && c(static_cast<int>(i)) <= max_[i];
+  for (size_t i = 0; i < 4; ++i) {
+    const double x = c(static_cast<int>(i));
+    inside = inside && std::isfinite(x) && x >= min_[i] && x <= max_[i];
+  }
   if (inside) {
     saturated_s_.fill(0.0);
   } else {

@@ -156,8 +156,9 @@ int AeroWorld::attach(Aircraft a) {
 }
 
 void AeroWorld::rebuild_hot() {
-  hot_.clear();
-  hot_.reserve(aircraft_.size());
+  // Built aside and swapped in, so a std::bad_alloc leaves the old tables whole.
+  std::vector<Hot> hot;
+  hot.reserve(aircraft_.size());
   std::vector<const void*> keys;  // batch group g evaluates the providers of key keys[g]
   for (auto& [id, a] : aircraft_) {  // ascending id, like the map
     Hot h;
@@ -171,10 +172,11 @@ void AeroWorld::rebuild_hot() {
       h.group = static_cast<int>(it - keys.begin());
       if (it == keys.end()) keys.push_back(key);
     }
-    hot_.push_back(h);
+    hot.push_back(h);
   }
-  batches_.clear();
-  batches_.resize(keys.size());
+  std::vector<PendingBatch> batches(keys.size());
+  hot_.swap(hot);
+  batches_.swap(batches);
 }
 
 void AeroWorld::detach(Aircraft& a) {

@@ -228,6 +228,7 @@ class AeroWorld {
   struct PendingBatch {
     struct Slot {
       Hot* hot = nullptr;
+      size_t rank = 0;      // hot == &hot_[rank]
       BodyState x;          // the state the provider began the substep with
       Eigen::Matrix3d R_UB;  // for the force's rotation to U
     };
@@ -237,9 +238,12 @@ class AeroWorld {
 
   static void pre_tick(btDynamicsWorld* world, btScalar dt);
   void on_pre_tick(btScalar dt) noexcept;
-  void apply(const Hot& a, const Eigen::Matrix3d& R_UB, const Wrench& w);  // R_UB w, or a failure if not finite
+  // In the pass, aircraft are named by rank, their position in hot_.
+  void apply(size_t rank, const Eigen::Matrix3d& R_UB, const Wrench& w);  // R_UB w, or a failure if not finite
   void finish_batch(PendingBatch& p);
-  void fail_threw(int id, const std::exception* e);  // e nullptr: a non-std exception
+  void fail_at(size_t rank, const std::string& reason, int id);  // keeps the lowest rank's failure of a substep
+  void fail_threw(size_t rank, const std::exception* e);           // e nullptr: a non-std exception
+  bool still_counts(size_t rank) const;
   void fail(const std::string& reason, int id, int other = -1);
   int attach(Aircraft a);
   void detach(Aircraft& a);
@@ -259,6 +263,8 @@ class AeroWorld {
   double t_s_ = 0.0;          // start of the next substep
   double run_t0_ = 0.0, run_dt_ = 0.0;  // current run of equal substeps
   long long run_k_ = 0, substeps_ = 0;
+  long long fail_substep_ = -1;  // substep whose pass recorded status_'s failure (fail_at)
+  size_t fail_rank_ = 0;         // and the rank of its aircraft
   bool in_step_ = false;
 };
 

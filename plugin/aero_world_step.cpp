@@ -20,36 +20,63 @@ void AeroWorld::pre_tick(btDynamicsWorld* world, btScalar dt) {
   if (self->chained_) self->chained_(world, dt);
 }
 
-void AeroWorld::apply(const Hot& a, const Eigen::Matrix3d& R_UB, const Wrench& w) {
+// Batched wrenches are applied after later aircraft have begun their
+// substep, so failures can be seen out of aircraft order: the one reported is
+// the failure of the lowest aircraft (by position in hot_) in this substep,
+// as without batching. A failure recorded before the pass (a contact) stays.
+void AeroWorld::fail_at(size_t rank, const std::string& reason, int id) {
+  if (status_.ok) {
+    fail(reason, id);
+    fail_rank_ = rank;
+    fail_substep_ = substeps_;
+  } else if (fail_substep_ == substeps_ && rank < fail_rank_) {
+    status_.reason = reason;
+    status_.aircraft_id = id;
+    status_.other_body = -1;
+    fail_rank_ = rank;
+  }
+}
+
+// True when aircraft `rank` may still change this substep's outcome.
+bool AeroWorld::still_counts(size_t rank) const {
+  return status_.ok || (fail_substep_ == substeps_ && rank < fail_rank_);
+}
+
+void AeroWorld::apply(size_t rank, const Eigen::Matrix3d& R_UB, const Wrench& w) {
+  const Hot& a = hot_[rank];
   if (!finite(w)) {
-    fail("aircraft " + std::to_string(a.id) + ": wrench provider returned a non-finite wrench F_B = " +
-             vec(w.F_B_N) + " N, M_B = " + vec(w.M_B_N_m) + " N m",
-         a.id);
+    fail_at(rank,
+            "aircraft " + std::to_string(a.id) + ": wrench provider returned a non-finite wrench F_B = " +
+                vec(w.F_B_N) + " N, M_B = " + vec(w.M_B_N_m) + " N m",
+            a.id);
     return;
   }
+  if (!status_.ok) return;  // a later aircraft failed already: gravity only for all (on_pre_tick)
   const Eigen::Vector3d F_U = R_UB * w.F_B_N, M_U = R_UB * w.M_B_N_m;
   a.body->applyCentralForce(btVector3(F_U.x(), F_U.y(), F_U.z()));
   a.body->applyTorque(btVector3(M_U.x(), M_U.y(), M_U.z()));
 }
 
-void AeroWorld::fail_threw(int id, const std::exception* e) {
+void AeroWorld::fail_threw(size_t rank, const std::exception* e) {
+  const int id = hot_[rank].id;
   if (e) {
-    fail("aircraft " + std::to_string(id) + ": wrench provider threw: " + e->what(), id);
+    fail_at(rank, "aircraft " + std::to_string(id) + ": wrench provider threw: " + e->what(), id);
   } else {
-    fail("aircraft " + std::to_string(id) + ": wrench provider threw a non-std exception", id);
+    fail_at(rank, "aircraft " + std::to_string(id) + ": wrench provider threw a non-std exception", id);
   }
 }
 
 // Evaluates a full or last batch and applies its wrenches, lane by lane in
-// aircraft order, stopping at the first failure (as the unbatched loop does).
+// aircraft order, up to the first failure (lanes are in aircraft order).
 // A batch of one aircraft is left to the scalar path (every lane marked):
 // the eight-lane kernel costs about two scalar evaluations
 // (tests/bench/aero_bench.cpp BM_SixDofWrenchBatch8 vs BM_SixDofWrenchScalarX8).
 void AeroWorld::finish_batch(PendingBatch& p) {
   const int n = p.batch.n;
-  p.batch.n = 0;  // the batch is free again, whatever happens below
-  if (n == 0 || !status_.ok) return;
-  p.batch.n = n;
+  if (n == 0 || !still_counts(p.slots[0].rank)) {
+    p.batch.n = 0;
+    return;
+  }
   try {
     if (n == 1) {
       p.batch.vector_ok[0] = false;
@@ -58,21 +85,22 @@ void AeroWorld::finish_batch(PendingBatch& p) {
     }
   } catch (const std::exception& e) {
     p.batch.n = 0;
-    fail_threw(p.slots[0].hot->id, &e);
+    fail_threw(p.slots[0].rank, &e);
     return;
   } catch (...) {
     p.batch.n = 0;
-    fail_threw(p.slots[0].hot->id, nullptr);
+    fail_threw(p.slots[0].rank, nullptr);
     return;
   }
-  for (int i = 0; i < n && status_.ok; ++i) {
+  for (int i = 0; i < n; ++i) {
     const PendingBatch::Slot& s = p.slots[static_cast<size_t>(i)];
+    if (!still_counts(s.rank)) break;
     try {
-      apply(*s.hot, s.R_UB, s.hot->provider->finish_batched(p.batch, i, s.x));
+      apply(s.rank, s.R_UB, s.hot->provider->finish_batched(p.batch, i, s.x));
     } catch (const std::exception& e) {
-      fail_threw(s.hot->id, &e);
+      fail_threw(s.rank, &e);
     } catch (...) {
-      fail_threw(s.hot->id, nullptr);
+      fail_threw(s.rank, nullptr);
     }
   }
   p.batch.n = 0;
@@ -93,7 +121,8 @@ void AeroWorld::on_pre_tick(btScalar dt) noexcept {
   for (PendingBatch& p : batches_) p.batch.n = 0;
   BodyState x_single;
   Eigen::Matrix3d R_UB_single;
-  for (Hot& a : hot_) {
+  for (size_t rank = 0; rank < hot_.size(); ++rank) {
+    Hot& a = hot_[rank];
     btRigidBody& b = *a.body;
     if (!b.isInWorld()) continue;
     b.clearForces();
@@ -106,25 +135,27 @@ void AeroWorld::on_pre_tick(btScalar dt) noexcept {
     try {
       detail::read_state(frame_, b, a.principal_is_body ? nullptr : &a.R_BP, x, R_UB);
       if (!finite(x)) {
-        fail("aircraft " + std::to_string(a.id) + ": non-finite state from Bullet: p_N = " + vec(x.p_N_m) +
-                 " m, v_B = " + vec(x.v_B_m_s) + " m/s, w_B = " + vec(x.w_B_rad_s) + " rad/s",
-             a.id);
+        fail_at(rank,
+                "aircraft " + std::to_string(a.id) + ": non-finite state from Bullet: p_N = " + vec(x.p_N_m) +
+                    " m, v_B = " + vec(x.v_B_m_s) + " m/s, w_B = " + vec(x.w_B_rad_s) + " rad/s",
+                a.id);
         continue;
       }
       if (!p) {
-        apply(a, R_UB, a.provider->wrench_B(t_s_, dt, x));
+        apply(rank, R_UB, a.provider->wrench_B(t_s_, dt, x));
         continue;
       }
       a.provider->begin_batched(t_s_, dt, x, p->batch, p->batch.n);
       slot->hot = &a;
+      slot->rank = rank;
       if (++p->batch.n == aero::WrenchBatch::kLanes) finish_batch(*p);
     } catch (const std::exception& e) {
-      fail_threw(a.id, &e);
+      fail_threw(rank, &e);
     } catch (...) {
-      fail_threw(a.id, nullptr);
+      fail_threw(rank, nullptr);
     }
   }
-  for (PendingBatch& p : batches_) finish_batch(p);
+  for (PendingBatch& p : batches_) finish_batch(p);  // also after a failure: an earlier aircraft's may come first
   if (ok_before && !status_.ok) {
     for (Hot& a : hot_) {
       btRigidBody& b = *a.body;

@@ -134,12 +134,13 @@ PreparedRun prepare_run(const aero::Scenario& sc, const RunOverrides& ov) {
   for (const auto& a : sc.aircraft) {
     if (a.vision.present && !run.world) run.world = std::make_shared<WorldSnapshot>();
   }
+  aero::SharedAeroModels models;  // one model per aircraft type: the Bullet engine batches their wrenches
   for (size_t ai = 0; ai < sc.aircraft.size(); ++ai) {
     const aero::ScenarioAircraft& a = sc.aircraft[ai];
     const std::string where = sc.source_file + ": field 'aircraft[" + std::to_string(ai) + "]";
     PreparedBody b;
     b.name = a.name;
-    std::shared_ptr<const aero::AeroModel> model = aero::make_aero_model(a.aircraft, a.model, st.gravity_m_s2);
+    std::shared_ptr<const aero::AeroModel> model = models.make(a.aircraft, a.model, st.gravity_m_s2);
     aero::SixDofParams p;
     p.mass = a.aircraft.mass;
     p.g_m_s2 = st.gravity_m_s2;

@@ -8,6 +8,7 @@
 // (aero/six_dof_wrench_batch.h), so the trajectories must agree to rounding.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -67,9 +68,9 @@ struct FleetRun {
 
 // n aircraft 60 m apart (aircraft i of type B when i % 3 == 2), each with its
 // own elevator doublet (amplitude growing with i) through lagged actuators,
-// flown for `steps` ticks. `spoil`: aircraft index whose initial speed is 0
-// (its wrench cannot be evaluated).
-FleetRun fly(int n, bool batched, long steps, int spoil = -1) {
+// flown for `steps` ticks. `spoil`: aircraft whose initial speed is 0 (their
+// wrench cannot be evaluated).
+FleetRun fly(int n, bool batched, long steps, const std::vector<int>& spoil = {}) {
   const Fleet& f = fleet();
   test_bullet::Bullet b;
   plugin::AeroWorld aw(b.world, plugin::UpAxis::Z, f.params.g_m_s2);
@@ -88,7 +89,7 @@ FleetRun fly(int n, bool batched, long steps, int spoil = -1) {
                                                               std::move(cmd)));
     aero::RigidBodyState x = f.trim.point.state;
     x.p_N_m += Eigen::Vector3d(60.0 * i, 0.0, 0.0);
-    if (i == spoil) x.v_B_m_s.setZero();
+    if (std::find(spoil.begin(), spoil.end(), i) != spoil.end()) x.v_B_m_s.setZero();
     std::shared_ptr<plugin::WrenchProvider> p;
     if (batched) {
       p = std::make_shared<plugin::ChainProvider>(*chains.back());
@@ -145,7 +146,7 @@ TEST(BatchedWrench, AnAircraftTheKernelCannotEvaluateFailsWithTheScalarPathsMess
   // Aircraft 5 (in the first batch of type A) starts with no airspeed: the
   // kernel leaves its lane, chain.wrench throws, and the run stops with the
   // same status as the unbatched run.
-  const FleetRun ref = fly(12, false, 3, 5), run = fly(12, true, 3, 5);
+  const FleetRun ref = fly(12, false, 3, {5}), run = fly(12, true, 3, {5});
   ASSERT_FALSE(ref.status.ok);
   EXPECT_EQ(run.status.reason, ref.status.reason);
   EXPECT_EQ(run.status.aircraft_id, 5);
@@ -154,6 +155,17 @@ TEST(BatchedWrench, AnAircraftTheKernelCannotEvaluateFailsWithTheScalarPathsMess
   // Every aircraft got gravity only in the failing substep, batched or not.
   for (size_t i = 0; i < ref.final_states.size(); ++i)
     EXPECT_LT((run.final_states[i].v_B_m_s - ref.final_states[i].v_B_m_s).norm(), 1e-12) << "aircraft " << i;
+}
+
+TEST(BatchedWrench, OfTwoFailuresInASubstepTheLowerAircraftIsReportedAsWithoutBatching) {
+  // Aircraft 7 (type A, whose batch of eight is evaluated first, at aircraft
+  // 10) and aircraft 5 (type B, evaluated at the end of the pass) both fail:
+  // the report names aircraft 5, as the unbatched pass does.
+  const FleetRun ref = fly(12, false, 3, {5, 7}), run = fly(12, true, 3, {5, 7});
+  ASSERT_FALSE(ref.status.ok);
+  EXPECT_EQ(ref.status.aircraft_id, 5);
+  EXPECT_EQ(run.status.aircraft_id, 5);
+  EXPECT_EQ(run.status.reason, ref.status.reason);
 }
 
 }  // namespace
