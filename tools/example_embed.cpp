@@ -32,14 +32,15 @@ int main(int argc, char** argv) {
     std::cerr << trim.message << "\n";
     return 1;
   }
-  // 2. The per-step chain: commands (here: the trim plus a 1-deg elevator pulse), actuators, aero.
+  // 2. The per-step chain: commands (here open loop: the trim plus a 1-deg elevator pulse; a
+  //    control::CommandSource taking (t, state) closes a loop), actuators, aero.
   const aero::Controls u0 = trim.controls;
   control::AircraftChain chain(model, params, aero::ActuatorSet(ac, {0.05, 0.05, 0.05, 0.5}, u0),
-                               [u0](double t, const aero::RigidBodyState&) {
+                               control::OpenLoopCommand([u0](double t) {
                                  aero::Controls u = u0;
                                  if (t > 1.0 && t < 2.0) u.delta_e_rad -= 1.0 * M_PI / 180;
                                  return u;
-                               });
+                               }));
   // 3. Attach the plugin to the world (Z up) and add the aircraft at its trim, 1000 m up.
   plugin::AeroWorld aero_world(world, plugin::UpAxis::Z);
   aero::RigidBodyState start = trim.point.state;
