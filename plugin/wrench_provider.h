@@ -82,6 +82,7 @@ class WrenchProvider {
   // batch may have begun that substep (begin_batched) without finishing it.
 
   /// Providers with the same non-null key share a batch. nullptr: wrench_B only.
+  /// Read when aircraft are added or removed (AeroWorld keeps the grouping), so it must not change.
   virtual const void* batch_key() const { return nullptr; }
   /// Phase 1: the step's work before the wrench, then the lane's inputs (batch.set_lane(lane, ...)).
   virtual void begin_batched(double t_s, double dt_s, const BodyState& state, aero::WrenchBatch& batch, int lane);
