@@ -8,19 +8,20 @@ target_include_directories(aerobullet_aero PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/aerobullet>)
 target_link_libraries(aerobullet_aero PUBLIC Eigen3::Eigen PRIVATE yaml-cpp $<BUILD_INTERFACE:aerobullet_warnings>)
 # The lane-parallel wrench kernel (six_dof_wrench_batch.h): AVX-512 code in
-# functions marked target("avx512f") (chosen at run time) calling glibc's
-# vector math library (libmvec's AVX-512 atan and asin: glibc >= 2.35), with
-# no contraction into FMA so its lanes do the scalar path's operations.
-# Without such a libmvec the file compiles its scalar fallback (every lane to
-# the scalar path). Compiled on its own, out of the unity batches, for its flag.
+# a file of its own (six_dof_wrench_batch_avx512.cpp, -mavx512f, called only
+# after a CPU check) calling glibc's vector math library (libmvec's AVX-512
+# atan and asin: glibc >= 2.35), with no contraction into FMA so its lanes do
+# the scalar path's operations. Without such a libmvec the kernel is left out
+# and every lane takes the scalar path. Out of the unity batches: own flags.
 include(CheckCXXSourceCompiles)
 set(CMAKE_REQUIRED_LIBRARIES mvec)
+set(CMAKE_REQUIRED_FLAGS -mavx512f)
 check_cxx_source_compiles("
 #include <immintrin.h>
 extern \"C\" {
-__attribute__((target(\"avx512f\"))) __m512d _ZGVeN8v_atan(__m512d x);
-__attribute__((target(\"avx512f\"))) __m512d _ZGVeN8v_asin(__m512d x);
-__attribute__((target(\"avx512f\"))) __m512d _ZGVeN8vv_pow(__m512d x, __m512d y);
+__m512d _ZGVeN8v_atan(__m512d x);
+__m512d _ZGVeN8v_asin(__m512d x);
+__m512d _ZGVeN8vv_pow(__m512d x, __m512d y);
 }
 int main() {
   __m512d (*volatile a)(__m512d) = _ZGVeN8v_atan;
@@ -29,11 +30,16 @@ int main() {
   return (a && b && c) ? 0 : 1;
 }" AEROBULLET_HAVE_LIBMVEC_AVX512)
 unset(CMAKE_REQUIRED_LIBRARIES)
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/six_dof_wrench_batch.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+unset(CMAKE_REQUIRED_FLAGS)
+set(WRENCH_KERNEL ${CMAKE_CURRENT_SOURCE_DIR}/six_dof_wrench_batch_avx512.cpp)
 if(AEROBULLET_HAVE_LIBMVEC_AVX512)
+  set_source_files_properties(${WRENCH_KERNEL} PROPERTIES
+    COMPILE_OPTIONS "-mavx512f;-ffp-contract=off" SKIP_UNITY_BUILD_INCLUSION ON)
   set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/six_dof_wrench_batch.cpp PROPERTIES
-    COMPILE_OPTIONS "-ffp-contract=off" COMPILE_DEFINITIONS AEROBULLET_HAVE_LIBMVEC_AVX512)
+    COMPILE_DEFINITIONS AEROBULLET_HAVE_LIBMVEC_AVX512 SKIP_UNITY_BUILD_INCLUSION ON)
   target_link_libraries(aerobullet_aero PRIVATE mvec)
+else()
+  set_source_files_properties(${WRENCH_KERNEL} PROPERTIES HEADER_FILE_ONLY ON)  # not compiled
 endif()
 install(TARGETS aerobullet_aero EXPORT aerobulletTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -27,36 +27,13 @@
 #include "aero/coefficient_model.h"
 #include "aero/controls.h"
 #include "aero/six_dof.h"
+#include "aero/wrench_batch_lanes.h"
 
 namespace aero {
 
-/// Inputs and outputs of up to kLanes aircraft, structure of arrays (one row
-/// per component, one column per aircraft). Filled by set_lane.
-struct WrenchBatch {
-  static constexpr int kLanes = 8;
-  int n = 0;  ///< lanes in use, [0, kLanes]
-
-  // Inputs (set_lane): state, attitude's last row, wind and gust in B, held
-  // controls, 1/m and g of the aircraft in that lane.
-  alignas(64) double v_B_m_s[3][kLanes] = {};
-  alignas(64) double w_B_rad_s[3][kLanes] = {};
-  alignas(64) double altitude_m[kLanes] = {};
-  alignas(64) double R_NB_row2[3][kLanes] = {};  ///< R_NB(2, j): gravity in B is g (R_NB(2, 0..2))
-  alignas(64) double wind_B_m_s[3][kLanes] = {};  ///< R_NB^T wind_N (zero when wind_N is zero)
-  alignas(64) double gust_B_m_s[3][kLanes] = {};
-  alignas(64) double controls[4][kLanes] = {};  ///< delta_e, delta_a, delta_r (rad), thrust (N)
-  alignas(64) double inv_mass_kg[kLanes] = {};
-  alignas(64) double g_m_s2[kLanes] = {};
-
-  // Outputs (coefficient_wrench_batch).
-  alignas(64) double F_B_N[3][kLanes] = {};
-  alignas(64) double M_B_N_m[3][kLanes] = {};
-  bool vector_ok[kLanes] = {};  ///< false: evaluate this lane with six_dof_wrench
-
-  /// Lane i (< kLanes) as six_dof_wrench(v_B, w_B, altitude, R_NB, u, model, k) takes it.
-  void set_lane(int i, const Eigen::Vector3d& v_B, const Eigen::Vector3d& w_B, double altitude,
-                const Eigen::Matrix3d& R_NB, const Controls& u, const RigidBodyConstants& k);
-};
+/// Lane i (< WrenchBatch::kLanes) of b as six_dof_wrench(v_B, w_B, altitude, R_NB, u, model, k) takes it.
+void set_lane(WrenchBatch& b, int i, const Eigen::Vector3d& v_B, const Eigen::Vector3d& w_B, double altitude,
+              const Eigen::Matrix3d& R_NB, const Controls& u, const RigidBodyConstants& k);
 
 /// True when this CPU runs the vector kernel (AVX-512F); false: every lane is
 /// left to the scalar path.

@@ -39,7 +39,7 @@ class ChainProvider final : public WrenchProvider {
   const void* batch_key() const override { return batch_model_; }
   void begin_batched(double t_s, double dt_s, const BodyState& state, aero::WrenchBatch& batch, int lane) override {
     begin(t_s, dt_s, state);
-    batch.set_lane(lane, state.v_B_m_s, state.w_B_rad_s, state.altitude_m(), state.R_NB, chain_.deflections(),
+    aero::set_lane(batch, lane, state.v_B_m_s, state.w_B_rad_s, state.altitude_m(), state.R_NB, chain_.deflections(),
                    chain_.constants());
   }
   void evaluate_batch(aero::WrenchBatch& batch) const override { aero::coefficient_wrench_batch(*batch_model_, batch); }

@@ -84,7 +84,7 @@ class WrenchProvider {
   /// Providers with the same non-null key share a batch. nullptr: wrench_B only.
   /// Read when aircraft are added or removed (AeroWorld keeps the grouping), so it must not change.
   virtual const void* batch_key() const { return nullptr; }
-  /// Phase 1: the step's work before the wrench, then the lane's inputs (batch.set_lane(lane, ...)).
+  /// Phase 1: the step's work before the wrench, then the lane's inputs (aero::set_lane(batch, lane, ...)).
   virtual void begin_batched(double t_s, double dt_s, const BodyState& state, aero::WrenchBatch& batch, int lane);
   /// Phase 2: the outputs of lanes [0, batch.n) of a batch of providers of this key.
   virtual void evaluate_batch(aero::WrenchBatch& batch) const;

@@ -54,7 +54,7 @@ class WrenchBatchTest : public ::testing::Test {
   }
 
   static void put(aero::WrenchBatch& b, int i, const Lane& l) {
-    b.set_lane(i, l.v_B, l.w_B, l.altitude_m, l.R_NB, l.u, aero::RigidBodyConstants(l.params));
+    aero::set_lane(b, i, l.v_B, l.w_B, l.altitude_m, l.R_NB, l.u, aero::RigidBodyConstants(l.params));
   }
   aero::SixDofWrench scalar(const Lane& l) const {
     return aero::six_dof_wrench(l.v_B, l.w_B, l.altitude_m, l.R_NB, l.u, model, aero::RigidBodyConstants(l.params));

@@ -70,7 +70,7 @@ void BM_SixDofWrenchBatch8(benchmark::State& st) {
   const Eigen::Matrix3d R_NB = x.q_NB.toRotationMatrix();
   aero::WrenchBatch b;
   b.n = aero::WrenchBatch::kLanes;
-  for (int i = 0; i < b.n; ++i) b.set_lane(i, x.v_B_m_s, x.w_B_rad_s, x.altitude_m(), R_NB, s.trim.controls, s.k);
+  for (int i = 0; i < b.n; ++i) aero::set_lane(b, i, x.v_B_m_s, x.w_B_rad_s, x.altitude_m(), R_NB, s.trim.controls, s.k);
   for (auto _ : st) {
     for (int i = 0; i < b.n; ++i) b.w_B_rad_s[0][i] += 1e-12;
     aero::coefficient_wrench_batch(s.model, b);
