@@ -46,29 +46,23 @@ const char* to_string(ValidityAction action) { return action == ValidityAction::
 
 AircraftChain::AircraftChain(std::shared_ptr<const aero::AeroModel> model, const aero::SixDofParams& params,
                              aero::ActuatorSet actuators, CommandSource command, GustSource gust)
-    : model_(std::move(model)),
-      k_(params),
-      actuators_(std::move(actuators)),
-      command_(std::move(command)),
-      gust_(std::move(gust)),
-      held_(actuators_.position()) {
-  if (!command_) throw std::invalid_argument("AircraftChain: empty command source");
-  cache_limits();
-}
+    : AircraftChain(std::move(model), params, std::move(actuators), std::move(command), {}, std::move(gust)) {}
 
 AircraftChain::AircraftChain(std::shared_ptr<const aero::AeroModel> model, const aero::SixDofParams& params,
                              aero::ActuatorSet actuators, OpenLoopCommand command, GustSource gust)
+    : AircraftChain(std::move(model), params, std::move(actuators), {}, std::move(command), std::move(gust)) {}
+
+AircraftChain::AircraftChain(std::shared_ptr<const aero::AeroModel> model, const aero::SixDofParams& params,
+                             aero::ActuatorSet actuators, CommandSource closed_loop, OpenLoopCommand open_loop,
+                             GustSource gust)
     : model_(std::move(model)),
       k_(params),
       actuators_(std::move(actuators)),
-      open_loop_(std::move(command)),
+      command_(std::move(closed_loop)),
+      open_loop_(std::move(open_loop)),
       gust_(std::move(gust)),
       held_(actuators_.position()) {
-  if (!open_loop_) throw std::invalid_argument("AircraftChain: empty command source");
-  cache_limits();
-}
-
-void AircraftChain::cache_limits() {
+  if (!command_ && !open_loop_) throw std::invalid_argument("AircraftChain: empty command source");
   const aero::Actuator* act[4] = {&actuators_.elevator, &actuators_.aileron, &actuators_.rudder, &actuators_.thrust};
   for (size_t i = 0; i < 4; ++i) {
     min_[i] = act[i]->params().min;

@@ -95,7 +95,9 @@ class AircraftChain {
   void apply_command(double t_s, double dt_s, const aero::Controls& command);
   /// apply_command's checks for a command with a channel outside its limits (or not finite).
   void check_saturation(double t_s, double dt_s, const Eigen::Vector4d& c);
-  void cache_limits();                   // min_, max_ from the actuators
+  /// The two public constructors: exactly one of the two commands is given.
+  AircraftChain(std::shared_ptr<const aero::AeroModel> model, const aero::SixDofParams& params,
+                aero::ActuatorSet actuators, CommandSource closed_loop, OpenLoopCommand open_loop, GustSource gust);
   std::array<double, 4> min_{}, max_{};  // the actuators' position limits, per channel
   CommandSource command_;          // closed loop, or empty
   OpenLoopCommand open_loop_;      // open loop (when command_ is empty)
