@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "aero/atmosphere.h"
 #include "aero/rotation.h"
 
 namespace aero {
@@ -15,6 +16,12 @@ CoefficientModel::CoefficientModel(const Aircraft& aircraft)
                                 "aerodynamics.form: coefficients");
   }
   c_ = *aircraft.coefficients;
+  const Isa1976BaseLayer& a = isa1976_base_layer();
+  kernel_ = {c_.CL0,  c_.CLa,  c_.CLq,  c_.CLadot, c_.CLde, c_.CD0,  c_.CDa,  c_.CDa2, c_.CDde, c_.Cm0,
+             c_.Cma,  c_.Cmq,  c_.Cmadot, c_.Cmde, c_.CYb,  c_.CYp,  c_.CYr,  c_.CYda, c_.CYdr, c_.Clb,
+             c_.Clp,  c_.Clr,  c_.Clda, c_.Cldr,   c_.Cnb,  c_.Cnp,  c_.Cnr,  c_.Cnda, c_.Cndr, g_.S_m2,
+             g_.cbar_m, g_.b_m, t_.X_per_N, t_.Z_per_N, t_.M_m, a.H_top_m, a.L_K_m, a.T_M_b_K, a.p_b_Pa, a.k,
+             isa1976_constants::r0_m, isa1976_constants::min_altitude_m, isa1976_constants::R_air_J_kg_K};
 }
 
 AeroWrench CoefficientModel::evaluate(const AeroInputs& in) const {

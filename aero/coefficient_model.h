@@ -17,6 +17,7 @@
 // ds/dv_rel = grad alpha (air_data.h).
 #include "aero/aero_model.h"
 #include "aero/aircraft.h"
+#include "aero/wrench_batch_lanes.h"
 
 namespace aero {
 
@@ -31,11 +32,14 @@ class CoefficientModel final : public AeroModel {
   const AeroCoefficients& coefficients() const { return c_; }
   const ReferenceGeometry& geometry() const { return g_; }
   const ThrustModel& thrust() const { return t_; }
+  /// The same data with the atmosphere's layer 0, as the kernel takes it (built once).
+  const WrenchKernelConstants& kernel_constants() const { return kernel_; }
 
  private:
   AeroCoefficients c_;
   ReferenceGeometry g_;
   ThrustModel t_;
+  WrenchKernelConstants kernel_{};
 };
 
 }  // namespace aero

@@ -4,7 +4,6 @@
 // from the scalar path: six_dof_wrench_batch.h.
 #include "aero/six_dof_wrench_batch.h"
 
-#include "aero/atmosphere.h"
 
 namespace aero {
 
@@ -56,18 +55,6 @@ void pad(WrenchBatch& b) {
   fill(b.g_m_s2);
 }
 
-WrenchKernelConstants kernel_constants(const CoefficientModel& model) {
-  const AeroCoefficients& c = model.coefficients();
-  const ReferenceGeometry& g = model.geometry();
-  const ThrustModel& t = model.thrust();
-  const Isa1976BaseLayer& a = isa1976_base_layer();
-  return {c.CL0,  c.CLa,  c.CLq,  c.CLadot, c.CLde, c.CD0,  c.CDa,  c.CDa2, c.CDde, c.Cm0,
-          c.Cma,  c.Cmq,  c.Cmadot, c.Cmde, c.CYb,  c.CYp,  c.CYr,  c.CYda, c.CYdr, c.Clb,
-          c.Clp,  c.Clr,  c.Clda, c.Cldr,   c.Cnb,  c.Cnp,  c.Cnr,  c.Cnda, c.Cndr, g.S_m2,
-          g.cbar_m, g.b_m, t.X_per_N, t.Z_per_N, t.M_m, a.H_top_m, a.L_K_m, a.T_M_b_K, a.p_b_Pa, a.k,
-          isa1976_constants::r0_m, isa1976_constants::min_altitude_m, isa1976_constants::R_air_J_kg_K};
-}
-
 }  // namespace
 
 void coefficient_wrench_batch(const CoefficientModel& model, WrenchBatch& batch) {
@@ -76,7 +63,7 @@ void coefficient_wrench_batch(const CoefficientModel& model, WrenchBatch& batch)
     return;
   }
   pad(batch);
-  detail::coefficient_wrench_kernel_avx512(kernel_constants(model), batch);
+  detail::coefficient_wrench_kernel_avx512(model.kernel_constants(), batch);
 }
 #else
 bool wrench_batch_vectorized() { return false; }

@@ -13,6 +13,38 @@ namespace plugin {
 using detail::finite;
 using detail::vec;
 
+namespace {
+
+// F_B, M_B rotated to U and added to the body's force and torque.
+// In scalars, sums in Eigen's order (R_UB * F_B): see detail::read_state.
+inline void apply_finite(btRigidBody& b, const Eigen::Matrix3d& R_UB, const Eigen::Vector3d& F_B,
+                         const Eigen::Vector3d& M_B) {
+  double F_U[3], M_U[3];
+  for (int i = 0; i < 3; ++i) {
+    F_U[i] = R_UB(i, 0) * F_B(0) + R_UB(i, 1) * F_B(1) + R_UB(i, 2) * F_B(2);
+    M_U[i] = R_UB(i, 0) * M_B(0) + R_UB(i, 1) * M_B(1) + R_UB(i, 2) * M_B(2);
+  }
+  b.applyCentralForce(btVector3(F_U[0], F_U[1], F_U[2]));
+  b.applyTorque(btVector3(M_U[0], M_U[1], M_U[2]));
+}
+
+inline Eigen::Vector3d lane_vector(const double (&rows)[3][aero::WrenchBatch::kLanes], int lane) {
+  return {rows[0][lane], rows[1][lane], rows[2][lane]};
+}
+
+constexpr size_t kPrefetchAhead = 4;
+// The cache lines of a body the pass reads and writes.
+inline void prefetch_body(const btRigidBody& b) {
+  __builtin_prefetch(&b.getWorldTransform());
+  __builtin_prefetch(&b.getWorldTransform().getOrigin());
+  __builtin_prefetch(&b.getLinearVelocity());
+  __builtin_prefetch(&b.getAngularVelocity());
+  __builtin_prefetch(&b.getTotalForce(), 1);
+  __builtin_prefetch(&b.getTotalTorque(), 1);
+  __builtin_prefetch(&b.getGravity());
+}
+}  // namespace
+
 void AeroWorld::pre_tick(btDynamicsWorld* world, btScalar dt) {
   AeroWorld* self = detail::find_aero_world(world);
   if (!self) return;
@@ -52,9 +84,7 @@ void AeroWorld::apply(size_t rank, const Eigen::Matrix3d& R_UB, const Wrench& w)
     return;
   }
   if (!status_.ok) return;  // a later aircraft failed already: gravity only for all (on_pre_tick)
-  const Eigen::Vector3d F_U = R_UB * w.F_B_N, M_U = R_UB * w.M_B_N_m;
-  a.body->applyCentralForce(btVector3(F_U.x(), F_U.y(), F_U.z()));
-  a.body->applyTorque(btVector3(M_U.x(), M_U.y(), M_U.z()));
+  apply_finite(*a.body, R_UB, w.F_B_N, w.M_B_N_m);
 }
 
 void AeroWorld::fail_threw(size_t rank, const std::exception* e) {
@@ -95,6 +125,10 @@ void AeroWorld::finish_batch(PendingBatch& p) {
   for (int i = 0; i < n; ++i) {
     const PendingBatch::Slot& s = p.slots[static_cast<size_t>(i)];
     if (!still_counts(s.rank)) break;
+    if (p.batch.vector_ok[i]) {  // finite (WrenchProvider::evaluate_batch)
+      if (status_.ok) apply_finite(*s.hot->body, s.R_UB, lane_vector(p.batch.F_B_N, i), lane_vector(p.batch.M_B_N_m, i));
+      continue;
+    }
     try {
       apply(s.rank, s.R_UB, s.hot->provider->finish_batched(p.batch, i, s.x));
     } catch (const std::exception& e) {
@@ -124,6 +158,7 @@ void AeroWorld::on_pre_tick(btScalar dt) noexcept {
   for (size_t rank = 0; rank < hot_.size(); ++rank) {
     Hot& a = hot_[rank];
     btRigidBody& b = *a.body;
+    if (rank + kPrefetchAhead < hot_.size()) prefetch_body(*hot_[rank + kPrefetchAhead].body);
     if (!b.isInWorld()) continue;
     b.clearForces();
     b.applyGravity();

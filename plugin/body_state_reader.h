@@ -49,16 +49,25 @@ inline std::string vec(const Eigen::Vector3d& v) {
 /// to_ned; v_B = R_UB^T v_U, w_B = R_UB^T w_U. No quaternion is formed.
 inline void read_state(const WorldFrame& f, const btRigidBody& b, const Eigen::Matrix3d* R_BP, BodyState& x,
                        Eigen::Matrix3d& R_UB) {
+  // Written in scalars: Eigen's small products here went through stack
+  // temporaries whose narrow stores and wide reloads stalled store forwarding
+  // (perf annotate). Sums in Eigen's order (j = 0, 1, 2), so the values are
+  // those of R_UB^T v_U.
   const btTransform& T = b.getWorldTransform();
   x.p_N_m = f.position_to_ned(T.getOrigin());
   const btMatrix3x3& m = T.getBasis();  // R_UP, rows
-  R_UB << m[0][0], m[0][1], m[0][2], m[1][0], m[1][1], m[1][2], m[2][0], m[2][1], m[2][2];
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) R_UB(i, j) = m[i][j];
   if (R_BP) R_UB = (R_UB * R_BP->transpose()).eval();
   for (int i = 0; i < 3; ++i) x.R_NB.col(i) = f.to_ned(btVector3(R_UB(0, i), R_UB(1, i), R_UB(2, i)));
   const btVector3& v = b.getLinearVelocity();
   const btVector3& w = b.getAngularVelocity();
-  x.v_B_m_s = R_UB.transpose() * Eigen::Vector3d(v.x(), v.y(), v.z());
-  x.w_B_rad_s = R_UB.transpose() * Eigen::Vector3d(w.x(), w.y(), w.z());
+  const double vx = v.x(), vy = v.y(), vz = v.z(), wx = w.x(), wy = w.y(), wz = w.z();
+  for (int i = 0; i < 3; ++i) {
+    const double c0 = R_UB(0, i), c1 = R_UB(1, i), c2 = R_UB(2, i);
+    x.v_B_m_s(i) = c0 * vx + c1 * vy + c2 * vz;
+    x.w_B_rad_s(i) = c0 * wx + c1 * wy + c2 * wz;
+  }
 }
 
 inline BodyState read_state(const WorldFrame& f, const btRigidBody& b, const Eigen::Quaterniond& q_BP) {

@@ -43,14 +43,8 @@ class ChainProvider final : public WrenchProvider {
                    chain_.constants());
   }
   void evaluate_batch(aero::WrenchBatch& batch) const override { aero::coefficient_wrench_batch(*batch_model_, batch); }
-  Wrench finish_batched(const aero::WrenchBatch& batch, int lane, const BodyState& state) override {
-    if (!batch.vector_ok[lane]) return scalar_wrench(state);
-    Wrench w;
-    for (int j = 0; j < 3; ++j) {
-      w.F_B_N(j) = batch.F_B_N[j][lane];
-      w.M_B_N_m(j) = batch.M_B_N_m[j][lane];
-    }
-    return w;
+  Wrench finish_batched(const aero::WrenchBatch&, int, const BodyState& state) override {
+    return scalar_wrench(state);
   }
 
  private:

@@ -75,20 +75,25 @@ class WrenchProvider {
   // wrench_B: in each substep AeroWorld calls begin_batched for it (in
   // aircraft order, as it would call wrench_B), collects up to
   // aero::WrenchBatch::kLanes aircraft of equal key in one batch, calls
-  // evaluate_batch once on one provider of the batch, then finish_batched
-  // for each (a batch of one aircraft skips evaluate_batch: its lane comes
-  // with batch.vector_ok[0] == false, for the provider's scalar path). The three together must give what wrench_B would (they may
-  // throw, as wrench_B). After a failure in a substep, providers of the same
-  // batch may have begun that substep (begin_batched) without finishing it.
+  // evaluate_batch once on one provider of the batch, and takes the wrench of
+  // every lane it marked batch.vector_ok[lane] from batch.F_B_N / M_B_N_m
+  // (finite, as evaluate_batch promises); for each other lane it calls
+  // finish_batched (a batch of one aircraft skips evaluate_batch: its lane
+  // comes with vector_ok[0] == false, for the provider's scalar path). The
+  // phases together must give what wrench_B would (they may throw, as
+  // wrench_B). After a failure in a substep, providers of the same batch may
+  // have begun that substep (begin_batched) without finishing it.
 
   /// Providers with the same non-null key share a batch. nullptr: wrench_B only.
   /// Read when aircraft are added or removed (AeroWorld keeps the grouping), so it must not change.
   virtual const void* batch_key() const { return nullptr; }
   /// Phase 1: the step's work before the wrench, then the lane's inputs (aero::set_lane(batch, lane, ...)).
   virtual void begin_batched(double t_s, double dt_s, const BodyState& state, aero::WrenchBatch& batch, int lane);
-  /// Phase 2: the outputs of lanes [0, batch.n) of a batch of providers of this key.
+  /// Phase 2: the outputs of lanes [0, batch.n) of a batch of providers of
+  /// this key: F_B_N, M_B_N_m, and vector_ok[lane] true only where they are
+  /// the lane's final, finite wrench.
   virtual void evaluate_batch(aero::WrenchBatch& batch) const;
-  /// Phase 3: the wrench of `lane` (its state again as `state`) from the evaluated batch.
+  /// Phase 3, for a lane with vector_ok[lane] == false: its wrench (its state again as `state`).
   virtual Wrench finish_batched(const aero::WrenchBatch& batch, int lane, const BodyState& state);
 };
 
