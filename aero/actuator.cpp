@@ -157,16 +157,16 @@ Controls ActuatorSet::step(const Controls& command, double dt_s) {
   check_command(thrust.channel(), command.thrust_N);
   if (!(dt_s >= 0.0) || !std::isfinite(dt_s))
     throw std::invalid_argument("actuator set: time step dt_s = " + number(dt_s) + " must be finite and >= 0");
-  return step_prechecked(command, dt_s);
+  Controls out;
+  step_prechecked(command, dt_s, out);
+  return out;
 }
 
-Controls ActuatorSet::step_prechecked(const Controls& command, double dt_s) {
-  Controls out;
+void ActuatorSet::step_prechecked(const Controls& command, double dt_s, Controls& out) {
   out.delta_e_rad = elevator.step_checked(command.delta_e_rad, dt_s);
   out.delta_a_rad = aileron.step_checked(command.delta_a_rad, dt_s);
   out.delta_r_rad = rudder.step_checked(command.delta_r_rad, dt_s);
   out.thrust_N = thrust.step_checked(command.thrust_N, dt_s);
-  return out;
 }
 
 Controls ActuatorSet::position() const {

@@ -137,8 +137,10 @@ struct ActuatorSet {
   Controls step(const Controls& command, double dt_s);
   /// step() for a caller that has made its checks: every command finite and
   /// dt_s finite and >= 0 (control::AircraftChain checks each command against
-  /// its limits first). The same result as step() for such arguments.
-  Controls step_prechecked(const Controls& command, double dt_s);
+  /// its limits first). The same result as step() for such arguments, written
+  /// to `out` channel by channel (returned by value, the caller's wide reload
+  /// of the four scalar stores stalled store forwarding every substep).
+  void step_prechecked(const Controls& command, double dt_s, Controls& out);
 
   Controls position() const;
   void reset(const Controls& position);

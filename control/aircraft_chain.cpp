@@ -1,6 +1,7 @@
 #include "control/aircraft_chain.h"
 
 #include <cmath>
+#include <cstdint>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
@@ -89,21 +90,38 @@ void AircraftChain::begin_step(double t_s, double dt_s, const Eigen::Matrix3d& R
   }
 }
 
+void AircraftChain::prefetch() const noexcept {
+  // Bytes [first, last] of each piece a step reads, one prefetch per cache line.
+  auto lines = [](const void* first, const void* last) {
+    constexpr std::uintptr_t kLine = 64;
+    const auto a = reinterpret_cast<std::uintptr_t>(first) & ~(kLine - 1);
+    const auto b = reinterpret_cast<std::uintptr_t>(last);
+    for (std::uintptr_t p = a; p <= b; p += kLine) __builtin_prefetch(reinterpret_cast<const void*>(p));
+  };
+  lines(&actuators_, &actuators_ + 1);
+  lines(&min_, &saturated_s_ + 1);  // min_, max_, the command sources, gust_, held_, guards_, saturated_s_
+  lines(&k_.params.g_m_s2, &k_.params.gust_B_m_s + 1);
+  lines(&k_.inv_mass_kg, &k_.inv_mass_kg);
+}
+
 void AircraftChain::apply_command(double t_s, double dt_s, const aero::Controls& command) {
-  const Eigen::Vector4d c = command.as_vector();
-  // Every channel finite and within its limits (limits may be infinite): no saturation to track.
+  // Every channel finite and within its limits (limits may be infinite): no
+  // saturation to track. Read channel by channel: a wide load of the command
+  // the source has just stored as scalars would stall store forwarding.
+  const double c[4] = {command.delta_e_rad, command.delta_a_rad, command.delta_r_rad, command.thrust_N};
   bool inside = true;
-  for (size_t i = 0; i < 4; ++i) {
-    const double x = c(static_cast<int>(i));
-    inside = inside && std::isfinite(x) && x >= min_[i] && x <= max_[i];
-  }
+  for (size_t i = 0; i < 4; ++i) inside = inside && std::isfinite(c[i]) && c[i] >= min_[i] && c[i] <= max_[i];
   if (inside) {
     saturated_s_.fill(0.0);
   } else {
-    check_saturation(t_s, dt_s, c);
+    check_saturation(t_s, dt_s, command.as_vector());
   }
   // A bad dt: ActuatorSet::step names it; otherwise the commands are checked.
-  held_ = dt_s >= 0.0 && std::isfinite(dt_s) ? actuators_.step_prechecked(command, dt_s) : actuators_.step(command, dt_s);
+  if (dt_s >= 0.0 && std::isfinite(dt_s)) {
+    actuators_.step_prechecked(command, dt_s, held_);
+  } else {
+    held_ = actuators_.step(command, dt_s);
+  }
 }
 
 void AircraftChain::check_saturation(double t_s, double dt_s, const Eigen::Vector4d& c) {

@@ -56,6 +56,9 @@ class AircraftChain {
   /// when command_reads_state(), and what begin_step(t, dt, s) throws.
   void begin_step(double t_s, double dt_s, const Eigen::Matrix3d& R_NB, const Eigen::Vector3d& v_B_m_s,
                   double altitude_m);
+  /// Cache prefetches of the data begin_step and the wrench read (a hint for
+  /// an engine stepping many chains, plugin/wrench_provider.h); changes nothing.
+  void prefetch() const noexcept;
   /// True when the command source takes the state (closed loop); false for an OpenLoopCommand.
   bool command_reads_state() const { return static_cast<bool>(command_); }
 

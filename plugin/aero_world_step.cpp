@@ -32,7 +32,7 @@ inline Eigen::Vector3d lane_vector(const double (&rows)[3][aero::WrenchBatch::kL
   return {rows[0][lane], rows[1][lane], rows[2][lane]};
 }
 
-constexpr size_t kPrefetchAhead = 4;
+constexpr size_t kPrefetchAhead = 4;  // aircraft: ~0.2 us ahead, an L3 / DRAM latency
 // The cache lines of a body the pass reads and writes.
 inline void prefetch_body(const btRigidBody& b) {
   __builtin_prefetch(&b.getWorldTransform());
@@ -158,7 +158,11 @@ void AeroWorld::on_pre_tick(btScalar dt) noexcept {
   for (size_t rank = 0; rank < hot_.size(); ++rank) {
     Hot& a = hot_[rank];
     btRigidBody& b = *a.body;
-    if (rank + kPrefetchAhead < hot_.size()) prefetch_body(*hot_[rank + kPrefetchAhead].body);
+    if (rank + kPrefetchAhead < hot_.size()) {
+      const Hot& ahead = hot_[rank + kPrefetchAhead];
+      prefetch_body(*ahead.body);
+      ahead.provider->prefetch();
+    }
     if (!b.isInWorld()) continue;
     b.clearForces();
     b.applyGravity();
@@ -168,8 +172,7 @@ void AeroWorld::on_pre_tick(btScalar dt) noexcept {
     BodyState& x = slot ? slot->x : x_single;  // a batched aircraft's state is read into its slot
     Eigen::Matrix3d& R_UB = slot ? slot->R_UB : R_UB_single;
     try {
-      detail::read_state(frame_, b, a.principal_is_body ? nullptr : &a.R_BP, x, R_UB);
-      if (!finite(x)) {
+      if (!detail::read_state(frame_, b, a.principal_is_body ? nullptr : &a.R_BP, x, R_UB)) {
         fail_at(rank,
                 "aircraft " + std::to_string(a.id) + ": non-finite state from Bullet: p_N = " + vec(x.p_N_m) +
                     " m, v_B = " + vec(x.v_B_m_s) + " m/s, w_B = " + vec(x.w_B_rad_s) + " rad/s",

@@ -23,14 +23,6 @@ inline bool finite(const aero::RigidBodyState& x) {
                    (x.w_B_rad_s * 0.0).sum();
   return z == z;
 }
-// R_NB is not tested itself: column i of R_UB (R_NB is a signed permutation
-// of its rows) enters v_B(i) = sum_j R_UB(j, i) v_U(j), and a non-finite entry
-// makes that sum non-finite whatever v_U is (inf * 0 = NaN, inf * v = +-inf,
-// NaN * v = NaN). So finite p, v_B, w_B imply a finite R_NB.
-inline bool finite(const BodyState& x) {
-  const double z = (x.p_N_m * 0.0).sum() + (x.v_B_m_s * 0.0).sum() + (x.w_B_rad_s * 0.0).sum();
-  return z == z;
-}
 inline bool finite(const Wrench& w) {
   const double z = (w.F_B_N * 0.0).sum() + (w.M_B_N_m * 0.0).sum();
   return z == z;
@@ -47,7 +39,13 @@ inline std::string vec(const Eigen::Vector3d& v) {
 /// (in U): R_UB = R_UP R_BP^T (R_BP nullptr: identity, Ixz = 0), returned for
 /// the forces; R_NB = R_NU R_UB, column by column with the exact WorldFrame::
 /// to_ned; v_B = R_UB^T v_U, w_B = R_UB^T w_U. No quaternion is formed.
-inline void read_state(const WorldFrame& f, const btRigidBody& b, const Eigen::Matrix3d* R_BP, BodyState& x,
+/// Returns whether p_N, v_B and w_B are all finite, tested on the values read
+/// rather than by reloading x (that would stall store forwarding too). R_NB
+/// is not tested itself: column i of R_UB (R_NB is a signed permutation of
+/// its rows) enters v_B(i) = sum_j R_UB(j, i) v_U(j), and a non-finite entry
+/// makes that sum non-finite whatever v_U is (inf * 0 = NaN, inf * v = +-inf,
+/// NaN * v = NaN). So finite p, v_B, w_B imply a finite R_NB.
+inline bool read_state(const WorldFrame& f, const btRigidBody& b, const Eigen::Matrix3d* R_BP, BodyState& x,
                        Eigen::Matrix3d& R_UB) {
   // Written in scalars: Eigen's small products here went through stack
   // temporaries whose narrow stores and wide reloads stalled store forwarding
@@ -63,11 +61,16 @@ inline void read_state(const WorldFrame& f, const btRigidBody& b, const Eigen::M
   const btVector3& v = b.getLinearVelocity();
   const btVector3& w = b.getAngularVelocity();
   const double vx = v.x(), vy = v.y(), vz = v.z(), wx = w.x(), wy = w.y(), wz = w.z();
+  const btVector3& p_U = T.getOrigin();
+  double z = (p_U.x() * 0.0 + p_U.y() * 0.0) + p_U.z() * 0.0;
   for (int i = 0; i < 3; ++i) {
     const double c0 = R_UB(0, i), c1 = R_UB(1, i), c2 = R_UB(2, i);
-    x.v_B_m_s(i) = c0 * vx + c1 * vy + c2 * vz;
-    x.w_B_rad_s(i) = c0 * wx + c1 * wy + c2 * wz;
+    const double v_i = c0 * vx + c1 * vy + c2 * vz, w_i = c0 * wx + c1 * wy + c2 * wz;
+    x.v_B_m_s(i) = v_i;
+    x.w_B_rad_s(i) = w_i;
+    z += v_i * 0.0 + w_i * 0.0;
   }
+  return z == z;
 }
 
 inline BodyState read_state(const WorldFrame& f, const btRigidBody& b, const Eigen::Quaterniond& q_BP) {

@@ -36,6 +36,8 @@ class ChainProvider final : public WrenchProvider {
     return scalar_wrench(state);
   }
 
+  void prefetch() const noexcept override { chain_.prefetch(); }
+
   const void* batch_key() const override { return batch_model_; }
   void begin_batched(double t_s, double dt_s, const BodyState& state, aero::WrenchBatch& batch, int lane) override {
     begin(t_s, dt_s, state);

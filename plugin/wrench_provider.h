@@ -69,6 +69,12 @@ class WrenchProvider {
   /// Must not add or remove aircraft or bodies of the world.
   virtual Wrench wrench_B(double t_s, double dt_s, const BodyState& state) = 0;
 
+  /// A hint: AeroWorld calls it a few aircraft before this one's turn in a
+  /// substep, so a provider whose data lies apart in memory may issue cache
+  /// prefetches of what its next call reads (ChainProvider does). It must not
+  /// read or change the provider's state. Default: nothing.
+  virtual void prefetch() const noexcept {}
+
   // ---- Batched evaluation (optional; ChainProvider uses it for fleets that
   // share a coefficient model, aero/six_dof_wrench_batch.h). A provider whose
   // batch_key() is not null is evaluated in three phases instead of
