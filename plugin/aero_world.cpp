@@ -1,6 +1,7 @@
 #include "plugin/aero_world.h"
 
 #include <algorithm>
+#include <functional>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -175,8 +176,15 @@ void AeroWorld::rebuild_hot() {
     hot.push_back(h);
   }
   std::vector<PendingBatch> batches(keys.size());
+  std::vector<std::pair<const btCollisionObject*, const Aircraft*>> by_body;
+  by_body.reserve(aircraft_.size());
+  for (const auto& [id, a] : aircraft_) by_body.emplace_back(a.body, &a);
+  std::sort(by_body.begin(), by_body.end(), [](const auto& x, const auto& y) {
+    return std::less<const btCollisionObject*>()(x.first, y.first);
+  });
   hot_.swap(hot);
   batches_.swap(batches);
+  by_body_.swap(by_body);
 }
 
 void AeroWorld::detach(Aircraft& a) {
@@ -227,29 +235,37 @@ void AeroWorld::fail(const std::string& reason, int id, int other) {
   status_.other_body = other;
 }
 
+const AeroWorld::Aircraft* AeroWorld::aircraft_of(const btCollisionObject* body) const {
+  const auto it = std::lower_bound(by_body_.begin(), by_body_.end(), body, [](const auto& entry, const auto* b) {
+    return std::less<const btCollisionObject*>()(entry.first, b);
+  });
+  return it != by_body_.end() && it->first == body ? it->second : nullptr;
+}
+
+// Each manifold's two bodies are looked up among the aircraft (a sorted table,
+// so the scan is O(manifolds log aircraft)); of two aircraft in one
+// manifold the lower id is tested first.
 void AeroWorld::check_contacts() {
   if (!status_.ok) return;
   btDispatcher* d = world_.getDispatcher();
   for (int i = 0; i < d->getNumManifolds(); ++i) {
     const btPersistentManifold* m = d->getManifoldByIndexInternal(i);
-    for (const auto& [id, a] : aircraft_) {
-      if (a.options.contact != ContactPolicy::StopRun) continue;
-      const btCollisionObject* other = m->getBody0() == a.body ? m->getBody1()
-                                       : m->getBody1() == a.body ? m->getBody0()
-                                                                 : nullptr;
-      if (!other) continue;
+    const Aircraft* pair[2] = {aircraft_of(m->getBody0()), aircraft_of(m->getBody1())};
+    if (pair[0] && pair[1] && pair[1]->id < pair[0]->id) std::swap(pair[0], pair[1]);
+    for (const Aircraft* a : pair) {
+      if (!a || a->options.contact != ContactPolicy::StopRun) continue;
+      const btCollisionObject* other = m->getBody0() == a->body ? m->getBody1() : m->getBody0();
       bool touching = false;
       for (int k = 0; k < m->getNumContacts() && !touching; ++k)
-        touching = m->getContactPoint(k).getDistance() <= a.options.contact_distance_m;
+        touching = m->getContactPoint(k).getDistance() <= a->options.contact_distance_m;
       if (!touching) continue;
       std::string what = "body " + std::to_string(other->getWorldArrayIndex());
-      for (const auto& [other_id, o] : aircraft_)
-        if (o.body == other) what = "aircraft " + std::to_string(other_id) + " (" + what + ")";
+      if (const Aircraft* o = aircraft_of(other)) what = "aircraft " + std::to_string(o->id) + " (" + what + ")";
       if (other->isStaticObject()) what += " (static)";
       std::ostringstream os;
-      os << "aircraft " << id << " touched " << what << " at t = " << t_s_
-         << " s, altitude " << read_state(frame_, *a.body, a.q_BP).altitude_m() << " m";
-      fail(os.str(), id, other->getWorldArrayIndex());
+      os << "aircraft " << a->id << " touched " << what << " at t = " << t_s_ << " s, altitude "
+         << read_state(frame_, *a->body, a->q_BP).altitude_m() << " m";
+      fail(os.str(), a->id, other->getWorldArrayIndex());
       return;
     }
   }

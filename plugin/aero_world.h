@@ -86,6 +86,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace plugin {
@@ -250,6 +251,7 @@ class AeroWorld {
   void guard_not_stepping(const char* what) const;
   const Aircraft& get(int id) const;
   void rebuild_hot();  // after every change of aircraft_
+  const Aircraft* aircraft_of(const btCollisionObject* body) const;  // nullptr: not an aircraft's body
 
   btDiscreteDynamicsWorld& world_;
   WorldFrame frame_;
@@ -258,6 +260,7 @@ class AeroWorld {
   std::map<int, Aircraft> aircraft_;
   std::vector<Hot> hot_;  // one per aircraft, ascending id (see Hot)
   std::vector<PendingBatch> batches_;  // one per batch key among hot_'s providers
+  std::vector<std::pair<const btCollisionObject*, const Aircraft*>> by_body_;  // sorted by body: aircraft_of
   int next_id_ = 0;
   RunStatus status_;
   double t_s_ = 0.0;          // start of the next substep

@@ -540,6 +540,33 @@ TEST(AeroWorld, GroundContactStopsRunWithTimeAndId) {
   }
 }
 
+// Truth: kinematics. Both boxes fall alike, so only the closing speed counts:
+// the 6 m gap between the faces (centres 10 m apart, half lengths 2 m) closes
+// at 20 m/s in 0.3 s. Of two aircraft in one contact the lower id stopping
+// on contact is reported, and the message names the other aircraft.
+TEST(AeroWorld, AircraftTouchingAircraftReportsTheLowerStoppingIdAndNamesTheOther) {
+  for (ContactPolicy first : {ContactPolicy::StopRun, ContactPolicy::Physical}) {
+    Bullet b;
+    AeroWorld aw(b.world, UpAxis::Z, kG);
+    AircraftOptions opt;
+    opt.box_half_extents_P_m = Eigen::Vector3d(2.0, 1.5, 0.5);
+    AircraftOptions opt0 = opt;
+    opt0.contact = first;
+    const int a0 = aw.add_aircraft(point_mass(1000), at({0, 0, -100}), std::make_shared<Zero>(), opt0);
+    const int a1 = aw.add_aircraft(point_mass(1000), at({10, 0, -100}), std::make_shared<Zero>(), opt);
+    aw.body(a0).setLinearVelocity(btVector3(20, 0, 0));  // +x_U = north
+    for (int i = 0; i < 60 && aw.status().ok; ++i) b.world.stepSimulation(1.0 / 60, 4, 1.0 / 240);
+    ASSERT_FALSE(aw.status().ok);
+    const int stopped = first == ContactPolicy::StopRun ? a0 : a1, other = stopped == a0 ? a1 : a0;
+    EXPECT_EQ(aw.status().aircraft_id, stopped);
+    EXPECT_EQ(aw.status().other_body, aw.body(other).getWorldArrayIndex());
+    EXPECT_NEAR(aw.status().t_s, 0.3, 3.0 / 240);
+    const std::string expected = "aircraft " + std::to_string(stopped) + " touched aircraft " + std::to_string(other) +
+                                 " (body " + std::to_string(aw.body(other).getWorldArrayIndex()) + ") at t = ";
+    EXPECT_NE(aw.status().reason.find(expected), std::string::npos) << aw.status().reason;
+  }
+}
+
 // Truth: counting. Bullet's substep count per call is int(localTime / h)
 // clamped to maxSubSteps (stepSimulation returns the unclamped count).
 TEST(AeroWorld, ProviderCalledOncePerSubstepWithItsTimeAndStep) {
