@@ -102,12 +102,13 @@ class Actuator {
   /// (inline) in actuator.cpp, the only file that calls it.
   inline double step_checked(double command, double dt_s);
 
+  // What a step reads first, together (one cache line); the message name after it.
   ActuatorParams p_;
-  std::string channel_;
   double x_ = 0.0;
   // expm1(-dt / tau) of the last dt (the lag step's factor; engines step with one dt).
   double decay_dt_s_ = -1.0;
   double decay_expm1_ = 0.0;
+  std::string channel_;
 };
 
 /// Lags of the four channels, seconds.

@@ -1,7 +1,6 @@
 #include "control/aircraft_chain.h"
 
 #include <cmath>
-#include <cstdint>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
@@ -88,20 +87,6 @@ void AircraftChain::begin_step(double t_s, double dt_s, const Eigen::Matrix3d& R
     const double V = (v_B_m_s - R_NB.transpose() * k_.params.wind_N_m_s).norm();
     k_.params.gust_B_m_s = gust_(dt_s, V, altitude_m);
   }
-}
-
-void AircraftChain::prefetch() const noexcept {
-  // Bytes [first, last] of each piece a step reads, one prefetch per cache line.
-  auto lines = [](const void* first, const void* last) {
-    constexpr std::uintptr_t kLine = 64;
-    const auto a = reinterpret_cast<std::uintptr_t>(first) & ~(kLine - 1);
-    const auto b = reinterpret_cast<std::uintptr_t>(last);
-    for (std::uintptr_t p = a; p <= b; p += kLine) __builtin_prefetch(reinterpret_cast<const void*>(p));
-  };
-  lines(&actuators_, &actuators_ + 1);
-  lines(&min_, &saturated_s_ + 1);  // min_, max_, the command sources, gust_, held_, guards_, saturated_s_
-  lines(&k_.params.g_m_s2, &k_.params.gust_B_m_s + 1);
-  lines(&k_.inv_mass_kg, &k_.inv_mass_kg);
 }
 
 void AircraftChain::apply_command(double t_s, double dt_s, const aero::Controls& command) {

@@ -58,7 +58,18 @@ class AircraftChain {
                   double altitude_m);
   /// Cache prefetches of the data begin_step and the wrench read (a hint for
   /// an engine stepping many chains, plugin/wrench_provider.h); changes nothing.
-  void prefetch() const noexcept;
+  /// Inline and unrolled: it runs for every aircraft, needed or not.
+  void prefetch() const noexcept {
+    for (const aero::Actuator* a : {&actuators_.elevator, &actuators_.aileron, &actuators_.rudder, &actuators_.thrust})
+      __builtin_prefetch(a);  // its parameters and position (the message name lies after them)
+    __builtin_prefetch(&min_);
+    __builtin_prefetch(&open_loop_);
+    __builtin_prefetch(&held_);
+    __builtin_prefetch(&saturated_s_);
+    __builtin_prefetch(&k_.params.wind_N_m_s);
+    __builtin_prefetch(&k_.params.gust_B_m_s);
+    __builtin_prefetch(&k_.inv_mass_kg);
+  }
   /// True when the command source takes the state (closed loop); false for an OpenLoopCommand.
   bool command_reads_state() const { return static_cast<bool>(command_); }
 

@@ -105,6 +105,71 @@ FleetRun fly(int n, bool batched, long steps, const std::vector<int>& spoil = {}
   return r;
 }
 
+// A provider that plays the batch protocol with known forces: evaluate_batch
+// marks even lanes evaluated (force 1000 (lane + 1) N along x_B), the odd
+// lanes are left to finish_batched (force -500 N), which records its calls.
+class ProtocolProbe final : public plugin::WrenchProvider {
+ public:
+  static constexpr double kFinishForce_N = -500.0;
+  static double lane_force_N(int lane) { return 1000.0 * (lane + 1); }
+  plugin::Wrench wrench_B(double, double, const plugin::BodyState&) override { return {}; }
+  const void* batch_key() const override { return &kKey; }
+  void begin_batched(double, double, const plugin::BodyState&, aero::WrenchBatch&, int lane) override {
+    lane_ = lane;
+  }
+  void evaluate_batch(aero::WrenchBatch& batch) const override {
+    ++evaluations;
+    for (int i = 0; i < aero::WrenchBatch::kLanes; ++i) {
+      batch.vector_ok[i] = i % 2 == 0;
+      for (int j = 0; j < 3; ++j) batch.F_B_N[j][i] = batch.M_B_N_m[j][i] = 0.0;
+      batch.F_B_N[0][i] = lane_force_N(i);
+    }
+  }
+  plugin::Wrench finish_batched(const aero::WrenchBatch& batch, int lane, const plugin::BodyState&) override {
+    EXPECT_FALSE(batch.vector_ok[lane]) << "finish_batched called for an evaluated lane " << lane;
+    ++finishes;
+    plugin::Wrench w;
+    w.F_B_N.x() = kFinishForce_N;
+    return w;
+  }
+  int lane_ = -1;
+  int finishes = 0;
+  static inline int evaluations = 0;
+
+ private:
+  static inline const int kKey = 0;
+};
+
+// Truth: Bullet's velocity step v += F (dt / m) (semi-implicit Euler), with
+// F_U = F_B here (level attitude, Z-up world: x_U = x_B = north).
+TEST(BatchedWrench, EvaluatedLanesAreAppliedAsIsAndOnlyTheOthersAreFinishedByTheProvider) {
+  const Fleet& f = fleet();
+  test_bullet::Bullet b;
+  plugin::AeroWorld aw(b.world, plugin::UpAxis::Z, f.params.g_m_s2);
+  std::vector<std::shared_ptr<ProtocolProbe>> probes;
+  std::vector<int> ids;
+  for (int i = 0; i < 9; ++i) {  // a batch of eight, then a batch of one (never evaluated)
+    aero::RigidBodyState x;
+    x.p_N_m = Eigen::Vector3d(60.0 * i, 0.0, -1000.0);
+    probes.push_back(std::make_shared<ProtocolProbe>());
+    ids.push_back(aw.add_aircraft(f.ac.mass, x, probes.back()));
+  }
+  ProtocolProbe::evaluations = 0;
+  b.world.stepSimulation(kDt, 1, kDt);
+  ASSERT_TRUE(aw.status().ok) << aw.status().reason;
+  EXPECT_EQ(ProtocolProbe::evaluations, 1);
+  const double inv_m = 1.0 / f.ac.mass.mass_kg;
+  for (size_t i = 0; i < ids.size(); ++i) {
+    const int lane = probes[i]->lane_;
+    EXPECT_EQ(lane, static_cast<int>(i % 8));
+    const bool evaluated = i < 8 && lane % 2 == 0;
+    EXPECT_EQ(probes[i]->finishes, evaluated ? 0 : 1) << "aircraft " << i;
+    const double F = evaluated ? ProtocolProbe::lane_force_N(lane) : ProtocolProbe::kFinishForce_N;
+    const double v_x = aw.body(ids[i]).getLinearVelocity().x();
+    EXPECT_NEAR(v_x, F * (inv_m * kDt), 1e-12 * std::abs(F * inv_m * kDt)) << "aircraft " << i;
+  }
+}
+
 TEST(BatchedWrench, ChainProvidersShareABatchKeyPerCoefficientModel) {
   const Fleet& f = fleet();
   control::AircraftChain a(f.model, f.params, aero::ActuatorSet(f.ac, {}, f.trim.controls),
