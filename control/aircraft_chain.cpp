@@ -93,13 +93,12 @@ void AircraftChain::apply_command(double t_s, double dt_s, const aero::Controls&
   // Every channel finite and within its limits (limits may be infinite): no
   // saturation to track. Read channel by channel: a wide load of the command
   // the source has just stored as scalars would stall store forwarding.
-  const double c[4] = {command.delta_e_rad, command.delta_a_rad, command.delta_r_rad, command.thrust_N};
-  bool inside = true;
-  for (size_t i = 0; i < 4; ++i) inside = inside && std::isfinite(c[i]) && c[i] >= min_[i] && c[i] <= max_[i];
-  if (inside) {
+  const auto within = [this](size_t i, double c) { return std::isfinite(c) && c >= min_[i] && c <= max_[i]; };
+  if (within(0, command.delta_e_rad) && within(1, command.delta_a_rad) && within(2, command.delta_r_rad) &&
+      within(3, command.thrust_N)) {
     saturated_s_.fill(0.0);
   } else {
-    check_saturation(t_s, dt_s, command.as_vector());
+    check_saturation(t_s, dt_s, command);
   }
   // A bad dt: ActuatorSet::step names it; otherwise the commands are checked.
   if (dt_s >= 0.0 && std::isfinite(dt_s)) {
@@ -109,7 +108,8 @@ void AircraftChain::apply_command(double t_s, double dt_s, const aero::Controls&
   }
 }
 
-void AircraftChain::check_saturation(double t_s, double dt_s, const Eigen::Vector4d& c) {
+void AircraftChain::check_saturation(double t_s, double dt_s, const aero::Controls& command) {
+  const Eigen::Vector4d c = command.as_vector();
   for (int i = 0; i < 4; ++i) {
     if (!std::isfinite(c(i))) {
       throw std::domain_error("controller output not finite: command " + std::string(kChannel[i]) + " = " +

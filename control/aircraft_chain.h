@@ -108,7 +108,7 @@ class AircraftChain {
   /// Throws for a non-finite or too long saturated command, then steps the actuators.
   void apply_command(double t_s, double dt_s, const aero::Controls& command);
   /// apply_command's checks for a command with a channel outside its limits (or not finite).
-  void check_saturation(double t_s, double dt_s, const Eigen::Vector4d& c);
+  void check_saturation(double t_s, double dt_s, const aero::Controls& command);
   /// The two public constructors: exactly one of the two commands is given.
   AircraftChain(std::shared_ptr<const aero::AeroModel> model, const aero::SixDofParams& params,
                 aero::ActuatorSet actuators, CommandSource closed_loop, OpenLoopCommand open_loop, GustSource gust);

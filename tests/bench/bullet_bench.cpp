@@ -15,8 +15,9 @@
 // same N bodies (Navion mass and principal inertia, worlds/aircraft/navion.yaml;
 // the box AeroWorld makes by default, a uniform solid box with that inertia;
 // Bullet's default implicit body-axis gyroscopic term; never deactivating; the
-// Navion's trimmed state, shifted on a horizontal square grid 50 m apart, so
-// the bodies fly in parallel and never touch; no ground):
+// Navion's trimmed state plus body rates of 0.01 rad/s (grid_states),
+// shifted on a horizontal square grid 50 m apart, so the bodies fly in
+// parallel and never touch; no ground):
 //   BM_BulletPlain/N:            plain btRigidBody, Bullet's own world gravity.
 //   BM_BulletPluginWrenchOnly/N: the bodies as plugin::AeroWorld aircraft with a
 //                                provider returning a zero wrench: the Bullet glue
@@ -24,8 +25,9 @@
 //                                clear + gravity + wrench per substep).
 //   BM_BulletWithPlugin/N:       each aircraft is a plugin::ChainProvider of its own
 //                                control::AircraftChain (coefficient model shared,
-//                                actuators from the aircraft file with lags, a
-//                                constant open-loop trim command), as the bullet
+//                                actuators from the aircraft file with lags, an
+//                                open-loop square wave about the trim keeping
+//                                every actuator moving), as the bullet
 //                                engine runs it: the full per-substep actuator +
 //                                air data + aero path, the wrenches of the fleet
 //                                evaluated eight at a time where the CPU has
@@ -74,8 +76,10 @@ constexpr double kSpacing_m = 50.0;   // grid spacing: the Navion box is about 6
 constexpr double kMinTime_s = 0.5;
 
 // Actuator lags: the aircraft file states limits and rates but no lags; these
-// are generic light-aircraft values (servo 50 ms, engine 0.5 s), non-zero so the
-// exact lag step (an exp per channel) runs every substep.
+// are generic light-aircraft values (servo 50 ms, engine 0.5 s). The command
+// (Navion::make_chain) is a square wave about the trim on every channel, so
+// all four actuators are moving through their lag in every substep (with the
+// trim command itself they would sit at rest on it).
 constexpr aero::ActuatorLags kLags{0.05, 0.05, 0.05, 0.5};
 
 // The Navion, its model and its trim at the file's reference condition, made once.
@@ -90,9 +94,16 @@ struct Navion {
   aero::TrimResult trim = aero::trim(ac, *model, params, aero::reference_trim_request(ac));
   plugin::PrincipalAxes axes = plugin::principal_axes(ac.mass);
 
+  // The trim command plus a square wave of period 1 s: +-0.002 rad on the
+  // elevator, aileron and rudder (the latter two in opposite phase), +-1 % thrust.
   control::AircraftChain make_chain() const {
     const aero::Controls u = trim.controls;
-    return control::AircraftChain(model, params, aero::ActuatorSet(ac, kLags, u), control::OpenLoopCommand([u](double) { return u; }));
+    auto command = [u](double t_s) {
+      const double s = (static_cast<long>(2.0 * t_s) & 1) != 0 ? 1.0 : -1.0;
+      return aero::Controls{u.delta_e_rad + 0.002 * s, u.delta_a_rad - 0.002 * s, u.delta_r_rad + 0.002 * s,
+                            u.thrust_N * (1.0 + 0.01 * s)};
+    };
+    return control::AircraftChain(model, params, aero::ActuatorSet(ac, kLags, u), control::OpenLoopCommand(command));
   }
 };
 
@@ -101,9 +112,15 @@ const Navion& navion() {
   return n;
 }
 
-// The trimmed state shifted north / east on a square grid (same altitude, heading 0).
+// The trimmed state shifted north / east on a square grid (same altitude,
+// heading 0), with body rates of 0.01 rad/s about each axis. The rates make
+// the plain bodies rotate as the aircraft do under their square-wave command:
+// Bullet's integrateTransform takes a cheaper branch (no sine) for a body with
+// |w| < 0.001 rad/s, so bodies at rest beside rotating aircraft would charge
+// Bullet's own extra work to the plugin.
 std::vector<aero::RigidBodyState> grid_states(int n) {
-  const aero::RigidBodyState x0 = navion().trim.point.state;
+  aero::RigidBodyState x0 = navion().trim.point.state;
+  x0.w_B_rad_s += Eigen::Vector3d(0.01, 0.01, 0.01);
   const int side = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n))));
   std::vector<aero::RigidBodyState> out;
   out.reserve(static_cast<size_t>(n));
