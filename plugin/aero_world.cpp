@@ -161,13 +161,16 @@ void AeroWorld::rebuild_hot() {
   std::vector<Hot> hot;
   hot.reserve(aircraft_.size());
   std::vector<const void*> keys;  // batch group g evaluates the providers of key keys[g]
+  std::vector<Eigen::Matrix3d> R_BP;
   for (auto& [id, a] : aircraft_) {  // ascending id, like the map
     Hot h;
     h.body = a.body;
     h.provider = a.provider.get();
     h.id = id;
-    h.principal_is_body = a.q_BP.coeffs() == Eigen::Quaterniond::Identity().coeffs();
-    h.R_BP = a.q_BP.normalized().toRotationMatrix();
+    if (a.q_BP.coeffs() != Eigen::Quaterniond::Identity().coeffs()) {
+      h.principal = static_cast<int>(R_BP.size());
+      R_BP.push_back(a.q_BP.normalized().toRotationMatrix());
+    }
     if (const void* key = h.provider->batch_key()) {
       const auto it = std::find(keys.begin(), keys.end(), key);
       h.group = static_cast<int>(it - keys.begin());
@@ -185,6 +188,7 @@ void AeroWorld::rebuild_hot() {
   hot_.swap(hot);
   batches_.swap(batches);
   by_body_.swap(by_body);
+  R_BP_.swap(R_BP);
 }
 
 void AeroWorld::detach(Aircraft& a) {

@@ -215,14 +215,14 @@ class AeroWorld {
     int id = -1;
   };
   /// What a substep touches, per aircraft, in one flat array in ascending id
-  /// (rebuilt on every add/remove; body and provider are owned by the Aircraft).
+  /// (rebuilt on every add/remove; body and provider are owned by the
+  /// Aircraft). 32 bytes: two aircraft per cache line.
   struct Hot {
     btRigidBody* body = nullptr;
     WrenchProvider* provider = nullptr;  // owned by the Aircraft's shared_ptr
     int id = -1;
-    bool principal_is_body = true;       // q_BP == identity (Ixz = 0): R_BP = I, skipped
-    Eigen::Matrix3d R_BP = Eigen::Matrix3d::Identity();
     int group = -1;                      // index in batches_ (providers of one batch key), -1: unbatched
+    int principal = -1;                  // index of R_BP in R_BP_; -1: q_BP == identity (Ixz = 0), skipped
   };
   /// The aircraft of one batch key collected in the current substep (up to
   /// kLanes; evaluated and applied when full and at the end of the pass).
@@ -259,6 +259,7 @@ class AeroWorld {
   btInternalTickCallback chained_ = nullptr;
   std::map<int, Aircraft> aircraft_;
   std::vector<Hot> hot_;  // one per aircraft, ascending id (see Hot)
+  std::vector<Eigen::Matrix3d> R_BP_;  // principal axes of the aircraft with Ixz != 0 (Hot::principal)
   std::vector<PendingBatch> batches_;  // one per batch key among hot_'s providers
   std::vector<std::pair<const btCollisionObject*, const Aircraft*>> by_body_;  // sorted by body: aircraft_of
   int next_id_ = 0;

@@ -172,7 +172,8 @@ void AeroWorld::on_pre_tick(btScalar dt) noexcept {
     BodyState& x = slot ? slot->x : x_single;  // a batched aircraft's state is read into its slot
     Eigen::Matrix3d& R_UB = slot ? slot->R_UB : R_UB_single;
     try {
-      if (!detail::read_state(frame_, b, a.principal_is_body ? nullptr : &a.R_BP, x, R_UB)) {
+      const Eigen::Matrix3d* R_BP = a.principal < 0 ? nullptr : &R_BP_[static_cast<size_t>(a.principal)];
+      if (!detail::read_state(frame_, b, R_BP, x, R_UB)) {
         fail_at(rank,
                 "aircraft " + std::to_string(a.id) + ": non-finite state from Bullet: p_N = " + vec(x.p_N_m) +
                     " m, v_B = " + vec(x.v_B_m_s) + " m/s, w_B = " + vec(x.w_B_rad_s) + " rad/s",
