@@ -35,34 +35,11 @@ bool wrench_batch_vectorized() {
   return yes;
 }
 
-namespace {
-
-// Lanes >= n repeat lane 0, so no lane works on garbage.
-void pad(WrenchBatch& b) {
-  auto fill = [&b](double* row) {
-    for (int i = b.n; i < WrenchBatch::kLanes; ++i) row[i] = row[0];
-  };
-  for (int j = 0; j < 3; ++j) {
-    fill(b.v_B_m_s[j]);
-    fill(b.w_B_rad_s[j]);
-    fill(b.R_NB_row2[j]);
-    fill(b.wind_B_m_s[j]);
-    fill(b.gust_B_m_s[j]);
-  }
-  for (auto& row : b.controls) fill(row);
-  fill(b.altitude_m);
-  fill(b.inv_mass_kg);
-  fill(b.g_m_s2);
-}
-
-}  // namespace
-
 void coefficient_wrench_batch(const CoefficientModel& model, WrenchBatch& batch) {
-  if (batch.n <= 0 || !wrench_batch_vectorized()) {
+  if (batch.n <= 0 || batch.n > WrenchBatch::kLanes || !wrench_batch_vectorized()) {
     for (bool& v : batch.vector_ok) v = false;
     return;
   }
-  pad(batch);
   detail::coefficient_wrench_kernel_avx512(model.kernel_constants(), batch);
 }
 #else

@@ -42,7 +42,10 @@ namespace {
 
 using V8 = __m512d;
 
-inline V8 ld(const double* row) { return _mm512_load_pd(row); }
+// Lanes [0, n) of a row; the lanes >= n get lane 0's value, so every lane
+// computes on data of the kernel's domain (no NaN from empty lanes, which
+// would also send libmvec to its slow special-case path).
+inline V8 ld(const double* row, __mmask8 active) { return _mm512_mask_load_pd(_mm512_set1_pd(row[0]), active, row); }
 inline V8 k(double x) { return _mm512_set1_pd(x); }
 inline __mmask8 gt(V8 x, V8 y) { return _mm512_cmp_pd_mask(x, y, _CMP_GT_OQ); }
 inline __mmask8 ge(V8 x, V8 y) { return _mm512_cmp_pd_mask(x, y, _CMP_GE_OQ); }
@@ -51,6 +54,8 @@ inline __mmask8 lt(V8 x, V8 y) { return _mm512_cmp_pd_mask(x, y, _CMP_LT_OQ); }
 }  // namespace
 
 void coefficient_wrench_kernel_avx512(const WrenchKernelConstants& c, WrenchBatch& b) {
+  const __mmask8 active = static_cast<__mmask8>((1U << b.n) - 1U);  // 1 <= n <= 8
+  const auto ld = [active](const double* row) { return aero::detail::ld(row, active); };
   const V8 vx = ld(b.v_B_m_s[0]), vy = ld(b.v_B_m_s[1]), vz = ld(b.v_B_m_s[2]);
   const V8 p = ld(b.w_B_rad_s[0]), q = ld(b.w_B_rad_s[1]), r = ld(b.w_B_rad_s[2]);
   const V8 wbx = ld(b.wind_B_m_s[0]), wby = ld(b.wind_B_m_s[1]), wbz = ld(b.wind_B_m_s[2]);

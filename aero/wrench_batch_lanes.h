@@ -42,7 +42,8 @@ struct WrenchKernelConstants {
 };
 
 namespace detail {
-/// The AVX-512 kernel: every lane of b (padded), outputs and vector_ok.
+/// The AVX-512 kernel: lanes [0, b.n) of b (1 <= n <= kLanes; the others
+/// computed on lane 0's inputs), outputs and vector_ok.
 /// Call only where __builtin_cpu_supports("avx512f").
 void coefficient_wrench_kernel_avx512(const WrenchKernelConstants& c, WrenchBatch& b);
 }  // namespace detail

@@ -90,6 +90,37 @@ TEST_F(WrenchBatchTest, LanesAgreeWithTheScalarWrenchToAFewUlp) {
   RecordProperty("worst_relative_difference", std::to_string(worst));
 }
 
+// Truth: the same lanes in a batch whose unused lanes are zero. Lanes >= n
+// are never read (the kernel computes them on lane 0's inputs), so NaN there
+// changes no bit of lanes [0, n).
+TEST_F(WrenchBatchTest, UnusedLanesAreNeverRead) {
+  if (!aero::wrench_batch_vectorized()) GTEST_SKIP() << "no AVX-512F: every lane takes the scalar path";
+  aero::WrenchBatch clean, dirty;
+  clean.n = dirty.n = 3;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (double* row : {dirty.v_B_m_s[0], dirty.v_B_m_s[1], dirty.v_B_m_s[2], dirty.w_B_rad_s[0], dirty.w_B_rad_s[1],
+                      dirty.w_B_rad_s[2], dirty.altitude_m, dirty.R_NB_row2[0], dirty.R_NB_row2[1], dirty.R_NB_row2[2],
+                      dirty.wind_B_m_s[0], dirty.wind_B_m_s[1], dirty.wind_B_m_s[2], dirty.gust_B_m_s[0],
+                      dirty.gust_B_m_s[1], dirty.gust_B_m_s[2], dirty.controls[0], dirty.controls[1],
+                      dirty.controls[2], dirty.controls[3], dirty.inv_mass_kg, dirty.g_m_s2})
+    for (int i = 0; i < aero::WrenchBatch::kLanes; ++i) row[i] = nan;
+  for (int i = 0; i < clean.n; ++i) {
+    const Lane l = random_lane(10 + i);
+    put(clean, i, l);
+    put(dirty, i, l);
+  }
+  aero::coefficient_wrench_batch(model, clean);
+  aero::coefficient_wrench_batch(model, dirty);
+  for (int i = 0; i < clean.n; ++i) {
+    ASSERT_TRUE(clean.vector_ok[i]);
+    EXPECT_TRUE(dirty.vector_ok[i]) << "lane " << i;
+    for (int j = 0; j < 3; ++j) {
+      EXPECT_EQ(dirty.F_B_N[j][i], clean.F_B_N[j][i]) << "lane " << i;
+      EXPECT_EQ(dirty.M_B_N_m[j][i], clean.M_B_N_m[j][i]) << "lane " << i;
+    }
+  }
+}
+
 TEST_F(WrenchBatchTest, ALaneDoesNotDependOnItsPositionOrItsNeighbours) {
   if (!aero::wrench_batch_vectorized()) GTEST_SKIP() << "no AVX-512F: every lane takes the scalar path";
   const Lane probe = random_lane(1);
