@@ -33,16 +33,22 @@ inline Eigen::Vector3d lane_vector(const double (&rows)[3][aero::WrenchBatch::kL
 }
 
 constexpr size_t kPrefetchAhead = 4;  // aircraft: ~0.2 us ahead, an L3 / DRAM latency
-// The cache lines of a body the pass reads and writes.
+
+// The cache lines of a body the pass reads and writes (btRigidBody is 1.3 kB;
+// these are the members the state read, clearForces, applyGravity,
+// applyCentralForce and applyTorque touch; the anisotropic friction shares
+// its line with the broadphase handle isInWorld reads).
 inline void prefetch_body(const btRigidBody& b) {
   __builtin_prefetch(&b.getWorldTransform());
   __builtin_prefetch(&b.getWorldTransform().getOrigin());
+  __builtin_prefetch(&b.getAnisotropicFriction());
   __builtin_prefetch(&b.getLinearVelocity());
-  __builtin_prefetch(&b.getAngularVelocity());
+  __builtin_prefetch(&b.getLinearFactor());
   __builtin_prefetch(&b.getTotalForce(), 1);
-  __builtin_prefetch(&b.getTotalTorque(), 1);
-  __builtin_prefetch(&b.getGravity());
+  __builtin_prefetch(&b.getTotalTorque().z(), 1);
+  __builtin_prefetch(&b.getAngularFactor());
 }
+
 }  // namespace
 
 void AeroWorld::pre_tick(btDynamicsWorld* world, btScalar dt) {
@@ -158,6 +164,9 @@ void AeroWorld::on_pre_tick(btScalar dt) noexcept {
   for (size_t rank = 0; rank < hot_.size(); ++rank) {
     Hot& a = hot_[rank];
     btRigidBody& b = *a.body;
+    // Two stages: the provider object eight aircraft ahead, so that four
+    // ahead its prefetch() (a virtual call) finds it in cache.
+    if (rank + 2 * kPrefetchAhead < hot_.size()) __builtin_prefetch(hot_[rank + 2 * kPrefetchAhead].provider);
     if (rank + kPrefetchAhead < hot_.size()) {
       const Hot& ahead = hot_[rank + kPrefetchAhead];
       prefetch_body(*ahead.body);
