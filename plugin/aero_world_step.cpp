@@ -131,8 +131,8 @@ void AeroWorld::finish_batch(PendingBatch& p) {
   for (int i = 0; i < n; ++i) {
     const PendingBatch::Slot& s = p.slots[static_cast<size_t>(i)];
     if (!still_counts(s.rank)) break;
-    if (p.batch.vector_ok[i]) {  // finite (WrenchProvider::evaluate_batch)
-      if (status_.ok) apply_finite(*s.hot->body, s.R_UB, lane_vector(p.batch.F_B_N, i), lane_vector(p.batch.M_B_N_m, i));
+    if (p.batch.vector_ok[i]) {  // promised finite (WrenchProvider::evaluate_batch); apply checks it all the same
+      apply(s.rank, s.R_UB, Wrench{lane_vector(p.batch.F_B_N, i), lane_vector(p.batch.M_B_N_m, i)});
       continue;
     }
     try {

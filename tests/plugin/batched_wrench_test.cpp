@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -122,7 +123,7 @@ class ProtocolProbe final : public plugin::WrenchProvider {
     for (int i = 0; i < aero::WrenchBatch::kLanes; ++i) {
       batch.vector_ok[i] = i % 2 == 0;
       for (int j = 0; j < 3; ++j) batch.F_B_N[j][i] = batch.M_B_N_m[j][i] = 0.0;
-      batch.F_B_N[0][i] = lane_force_N(i);
+      batch.F_B_N[0][i] = i == nan_lane ? std::numeric_limits<double>::quiet_NaN() : lane_force_N(i);
     }
   }
   plugin::Wrench finish_batched(const aero::WrenchBatch& batch, int lane, const plugin::BodyState&) override {
@@ -135,6 +136,7 @@ class ProtocolProbe final : public plugin::WrenchProvider {
   int lane_ = -1;
   int finishes = 0;
   static inline int evaluations = 0;
+  static inline int nan_lane = -1;  // a lane marked evaluated with a NaN force (a provider breaking its promise)
 
  private:
   static inline const int kKey = 0;
@@ -167,6 +169,29 @@ TEST(BatchedWrench, EvaluatedLanesAreAppliedAsIsAndOnlyTheOthersAreFinishedByThe
     const double F = evaluated ? ProtocolProbe::lane_force_N(lane) : ProtocolProbe::kFinishForce_N;
     const double v_x = aw.body(ids[i]).getLinearVelocity().x();
     EXPECT_NEAR(v_x, F * (inv_m * kDt), 1e-12 * std::abs(F * inv_m * kDt)) << "aircraft " << i;
+  }
+}
+
+TEST(BatchedWrench, ANonFiniteLaneMarkedEvaluatedStopsTheRunBeforeBulletSeesIt) {
+  const Fleet& f = fleet();
+  test_bullet::Bullet b;
+  plugin::AeroWorld aw(b.world, plugin::UpAxis::Z, f.params.g_m_s2);
+  std::vector<int> ids;
+  for (int i = 0; i < 8; ++i) {
+    aero::RigidBodyState x;
+    x.p_N_m = Eigen::Vector3d(60.0 * i, 0.0, -1000.0);
+    ids.push_back(aw.add_aircraft(f.ac.mass, x, std::make_shared<ProtocolProbe>()));
+  }
+  ProtocolProbe::nan_lane = 2;
+  b.world.stepSimulation(kDt, 1, kDt);
+  ProtocolProbe::nan_lane = -1;
+  ASSERT_FALSE(aw.status().ok);
+  EXPECT_EQ(aw.status().aircraft_id, ids[2]);
+  EXPECT_NE(aw.status().reason.find("non-finite wrench"), std::string::npos) << aw.status().reason;
+  for (int id : ids) {  // every aircraft got gravity only: no NaN, no lane force reached Bullet
+    const btVector3 v = aw.body(id).getLinearVelocity();
+    EXPECT_EQ(v.x(), 0.0) << "aircraft " << id;
+    EXPECT_EQ(v.y(), 0.0) << "aircraft " << id;
   }
 }
 
