@@ -152,8 +152,14 @@ int AeroWorld::attach(Aircraft a) {
   const int id = next_id_++;
   a.id = id;
   aircraft_.emplace(id, std::move(a));
-  rebuild_hot();
+  tables_stale_ = true;
   return id;
+}
+
+void AeroWorld::refresh_tables() {
+  if (!tables_stale_) return;
+  rebuild_hot();
+  tables_stale_ = false;
 }
 
 void AeroWorld::rebuild_hot() {
@@ -208,7 +214,7 @@ void AeroWorld::remove_aircraft(int id) {
   if (it == aircraft_.end()) throw std::out_of_range("AeroWorld::remove_aircraft: no aircraft " + std::to_string(id));
   detach(it->second);
   aircraft_.erase(it);
-  rebuild_hot();
+  tables_stale_ = true;
 }
 
 std::vector<int> AeroWorld::aircraft_ids() const {
@@ -251,6 +257,7 @@ const AeroWorld::Aircraft* AeroWorld::aircraft_of(const btCollisionObject* body)
 // manifold the lower id is tested first.
 void AeroWorld::check_contacts() {
   if (!status_.ok) return;
+  refresh_tables();
   btDispatcher* d = world_.getDispatcher();
   for (int i = 0; i < d->getNumManifolds(); ++i) {
     const btPersistentManifold* m = d->getManifoldByIndexInternal(i);

@@ -250,7 +250,11 @@ class AeroWorld {
   void detach(Aircraft& a);
   void guard_not_stepping(const char* what) const;
   const Aircraft& get(int id) const;
-  void rebuild_hot();  // after every change of aircraft_
+  void rebuild_hot();
+  // The tables (hot_, R_BP_, batches_, by_body_) are rebuilt once after any
+  // number of adds and removes, when next read (a substep, check_contacts):
+  // adding N aircraft costs O(N log N), not N rebuilds.
+  void refresh_tables();
   const Aircraft* aircraft_of(const btCollisionObject* body) const;  // nullptr: not an aircraft's body
 
   btDiscreteDynamicsWorld& world_;
@@ -270,6 +274,7 @@ class AeroWorld {
   long long fail_substep_ = -1;  // substep whose pass recorded status_'s failure (fail_at)
   size_t fail_rank_ = 0;         // and the rank of its aircraft
   bool in_step_ = false;
+  bool tables_stale_ = false;  // aircraft_ changed since the tables were built (refresh_tables)
 };
 
 }  // namespace plugin

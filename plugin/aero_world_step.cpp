@@ -149,6 +149,13 @@ void AeroWorld::finish_batch(PendingBatch& p) {
 void AeroWorld::on_pre_tick(btScalar dt) noexcept {
   in_step_ = true;
   try {
+    refresh_tables();
+  } catch (...) {  // std::bad_alloc: stop the run; stale tables may name removed bodies, so drop them
+    hot_.clear();
+    by_body_.clear();
+    fail("AeroWorld: out of memory rebuilding the aircraft tables", -1);
+  }
+  try {
     check_contacts();
   } catch (...) {  // std::bad_alloc from a message: keep Bullet clean
     fail("AeroWorld: exception while checking contacts", -1);

@@ -292,6 +292,25 @@ void BM_BulletWithPlugin(benchmark::State& st) { run_plugin(st, true, false); }
 void BM_BulletPluginWrenchOnlyAircraftSettings(benchmark::State& st) { run_plugin(st, false, true); }
 void BM_BulletWithPluginAircraftSettings(benchmark::State& st) { run_plugin(st, true, true); }
 
+// Setting up a fleet: N aircraft added to an AeroWorld (bodies made from the
+// mass properties), then the first tick, which builds the plugin's tables
+// once (AeroWorld rebuilds them lazily: O(N log N) for N adds, not N rebuilds).
+void BM_AeroWorldAddAircraftAndFirstTick(benchmark::State& st) {
+  const Navion& nav = navion();
+  const int n = static_cast<int>(st.range(0));
+  const std::vector<aero::RigidBodyState> x0 = grid_states(n);
+  for (auto _ : st) {
+    Bullet b(false);
+    plugin::AeroWorld aw(b.world, b.frame.up_axis(), nav.params.g_m_s2);
+    for (int i = 0; i < n; ++i) aw.add_aircraft(nav.ac.mass, x0[static_cast<size_t>(i)], std::make_shared<ZeroWrench>());
+    b.world.stepSimulation(kDt, 1, kDt);
+    benchmark::DoNotOptimize(aw.status().ok);
+  }
+  st.counters["per_aircraft"] =
+      benchmark::Counter(static_cast<double>(st.iterations()) * n, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_AeroWorldAddAircraftAndFirstTick)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
+
 // Registered N by N (plain, glue only, full) so that the three cases a ratio
 // compares run back to back.
 [[maybe_unused]] const bool registered_bullet = [] {
