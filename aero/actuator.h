@@ -102,7 +102,7 @@ class Actuator {
   /// (inline) in actuator.cpp, the only file that calls it.
   inline double step_checked(double command, double dt_s);
 
-  // What a step reads first, together (one cache line); the message name after it.
+  // What a step reads, together (64 bytes); the message name after it.
   ActuatorParams p_;
   double x_ = 0.0;
   // expm1(-dt / tau) of the last dt (the lag step's factor; engines step with one dt).

@@ -4,7 +4,6 @@
 // from the scalar path: six_dof_wrench_batch.h.
 #include "aero/six_dof_wrench_batch.h"
 
-
 namespace aero {
 
 void set_lane(WrenchBatch& b, int i, const Eigen::Vector3d& v_B, const Eigen::Vector3d& w_B, double altitude,
