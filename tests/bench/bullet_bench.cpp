@@ -32,6 +32,11 @@
 //                                air data + aero path, the wrenches of the fleet
 //                                evaluated eight at a time where the CPU has
 //                                AVX-512 (aero/six_dof_wrench_batch.h).
+//   BM_BulletPluginHeldDeflections/N: the same chains' wrenches (batched as
+//                                above) at the deflections they hold, without
+//                                the per-substep command and actuator step:
+//                                with WrenchOnly, splits the plugin's cost
+//                                into glue, wrench, and command + actuators.
 //   *AircraftSettings/N:         the same three with plugin/world_settings.h on both
 //                                sides (dbvt velocity prediction 1, no continuous
 //                                AABBs, no motion states): the ratios with
@@ -242,7 +247,37 @@ struct ZeroWrench final : plugin::WrenchProvider {
   plugin::Wrench wrench_B(double, double, const plugin::BodyState&) override { return {}; }
 };
 
-void run_plugin(benchmark::State& st, bool with_aero, bool aircraft_settings) {
+// ChainProvider without its step's start (command, actuators): the chain's
+// wrench at its held deflections, by the same scalar and batched paths.
+class HeldDeflections final : public plugin::WrenchProvider {
+ public:
+  explicit HeldDeflections(const control::AircraftChain& chain)
+      : chain_(chain),
+        model_(aero::wrench_batch_vectorized() ? dynamic_cast<const aero::CoefficientModel*>(&chain.model())
+                                               : nullptr) {}
+  plugin::Wrench wrench_B(double, double, const plugin::BodyState& s) override {
+    const aero::SixDofWrench w = chain_.wrench(s.v_B_m_s, s.w_B_rad_s, s.altitude_m(), s.R_NB);
+    return {w.F_B_N, w.M_B_N_m};
+  }
+  const void* batch_key() const override { return model_; }
+  void begin_batched(double, double, const plugin::BodyState& s, aero::WrenchBatch& batch, int lane) override {
+    aero::set_lane(batch, lane, s.v_B_m_s, s.w_B_rad_s, s.altitude_m(), s.R_NB, chain_.deflections(),
+                   chain_.constants());
+  }
+  void evaluate_batch(aero::WrenchBatch& batch) const override { aero::coefficient_wrench_batch(*model_, batch); }
+  plugin::Wrench finish_batched(const aero::WrenchBatch&, int, const plugin::BodyState& s) override {
+    return wrench_B(0.0, 0.0, s);
+  }
+
+ private:
+  const control::AircraftChain& chain_;
+  const aero::CoefficientModel* model_;
+};
+
+enum class Provider { Zero, HeldDeflections, Chain };
+
+void run_plugin(benchmark::State& st, Provider provider, bool aircraft_settings) {
+  const bool with_aero = provider != Provider::Zero;
   const Navion& nav = navion();
   if (!nav.trim.converged) {
     st.SkipWithError(("Navion trim did not converge: " + nav.trim.message).c_str());
@@ -260,7 +295,11 @@ void run_plugin(benchmark::State& st, bool with_aero, bool aircraft_settings) {
     std::shared_ptr<plugin::WrenchProvider> p;
     if (with_aero) {
       chains.push_back(std::make_unique<control::AircraftChain>(nav.make_chain()));
-      p = std::make_shared<plugin::ChainProvider>(*chains.back());
+      if (provider == Provider::Chain) {
+        p = std::make_shared<plugin::ChainProvider>(*chains.back());
+      } else {
+        p = std::make_shared<HeldDeflections>(*chains.back());
+      }
     } else {
       p = std::make_shared<ZeroWrench>();
     }
@@ -287,10 +326,11 @@ void run_plugin(benchmark::State& st, bool with_aero, bool aircraft_settings) {
   }
 }
 
-void BM_BulletPluginWrenchOnly(benchmark::State& st) { run_plugin(st, false, false); }
-void BM_BulletWithPlugin(benchmark::State& st) { run_plugin(st, true, false); }
-void BM_BulletPluginWrenchOnlyAircraftSettings(benchmark::State& st) { run_plugin(st, false, true); }
-void BM_BulletWithPluginAircraftSettings(benchmark::State& st) { run_plugin(st, true, true); }
+void BM_BulletPluginWrenchOnly(benchmark::State& st) { run_plugin(st, Provider::Zero, false); }
+void BM_BulletPluginHeldDeflections(benchmark::State& st) { run_plugin(st, Provider::HeldDeflections, false); }
+void BM_BulletWithPlugin(benchmark::State& st) { run_plugin(st, Provider::Chain, false); }
+void BM_BulletPluginWrenchOnlyAircraftSettings(benchmark::State& st) { run_plugin(st, Provider::Zero, true); }
+void BM_BulletWithPluginAircraftSettings(benchmark::State& st) { run_plugin(st, Provider::Chain, true); }
 
 // Setting up a fleet: N aircraft added to an AeroWorld (bodies made from the
 // mass properties), then the first tick, which builds the plugin's tables
@@ -318,6 +358,8 @@ BENCHMARK(BM_AeroWorldAddAircraftAndFirstTick)->Arg(1000)->Arg(10000)->Unit(benc
     benchmark::RegisterBenchmark("BM_BulletPlain", BM_BulletPlain)
         ->Arg(n)->Unit(benchmark::kMicrosecond)->MinTime(kMinTime_s);
     benchmark::RegisterBenchmark("BM_BulletPluginWrenchOnly", BM_BulletPluginWrenchOnly)
+        ->Arg(n)->Unit(benchmark::kMicrosecond)->MinTime(kMinTime_s);
+    benchmark::RegisterBenchmark("BM_BulletPluginHeldDeflections", BM_BulletPluginHeldDeflections)
         ->Arg(n)->Unit(benchmark::kMicrosecond)->MinTime(kMinTime_s);
     benchmark::RegisterBenchmark("BM_BulletWithPlugin", BM_BulletWithPlugin)
         ->Arg(n)->Unit(benchmark::kMicrosecond)->MinTime(kMinTime_s);

@@ -1,9 +1,10 @@
 #!/usr/bin/env python3
 """The plugin's overhead per body-tick, measured in one run of the Bullet benchmark.
 
-Runs plain Bullet, the plugin glue alone (zero wrench) and the plugin with aero
-and actuators (tests/bench/bullet_bench.cpp) for the given body counts, many
-short repetitions in random interleaved order, and reports each case's
+Runs plain Bullet, the plugin glue alone (zero wrench), the glue with the
+chains' wrenches at held deflections (no command or actuator step; not with
+--settings) and the plugin with aero and actuators
+(tests/bench/bullet_bench.cpp) for the given body counts, many short repetitions in random interleaved order, and reports each case's
 fastest repetition (the one least disturbed by the rest of a shared machine;
 the median is printed beside it) and the overheads against plain Bullet.
 
@@ -29,6 +30,8 @@ def main():
     bodies = [int(n) for n in a.bodies.split(",")]
     suffix = "AircraftSettings" if a.settings else ""
     cases = ["BulletPlain", "BulletPluginWrenchOnly", "BulletWithPlugin"]
+    if not a.settings:  # the split of the plugin's cost (no *AircraftSettings variant)
+        cases.insert(2, "BulletPluginHeldDeflections")
     pattern = "BM_(%s)%s/(%s)/" % ("|".join(cases), suffix, "|".join(str(n) for n in bodies))
     cmd = [a.bench, "--benchmark_filter=" + pattern, "--benchmark_repetitions=%d" % a.repetitions,
            "--benchmark_min_time=%g" % a.min_time, "--benchmark_enable_random_interleaving=true",
