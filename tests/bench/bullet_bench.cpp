@@ -11,7 +11,7 @@
 //
 // One benchmark iteration is one tick: stepSimulation(1/240, 1, 1/240), i.e.
 // exactly one Bullet substep of 1/240 s (timeStep == fixedTimeStep, so
-// m_localTime is exactly 0 after each call). The three Bullet cases step the
+// m_localTime is exactly 0 after each call). The Bullet cases step the
 // same N bodies (Navion mass and principal inertia, worlds/aircraft/navion.yaml;
 // the box AeroWorld makes by default, a uniform solid box with that inertia;
 // Bullet's default implicit body-axis gyroscopic term; never deactivating; the
@@ -37,7 +37,7 @@
 //                                the per-substep command and actuator step:
 //                                with WrenchOnly, splits the plugin's cost
 //                                into glue, wrench, and command + actuators.
-//   *AircraftSettings/N:         the same three with plugin/world_settings.h on both
+//   *AircraftSettings/N:         plain, glue only and full with plugin/world_settings.h on both
 //                                sides (dbvt velocity prediction 1, no continuous
 //                                AABBs, no motion states): the ratios with
 //                                identical Bullet settings.
@@ -182,7 +182,7 @@ void set_counters(benchmark::State& st, int n) {
   st.counters["x_realtime"] = benchmark::Counter(ticks * kDt, benchmark::Counter::kIsRate);
 }
 
-// The timed loop shared by the three Bullet cases. reset() restores the initial states.
+// The timed loop shared by the Bullet cases. reset() restores the initial states.
 template <class Reset>
 void run_ticks(benchmark::State& st, btDiscreteDynamicsWorld& world, const btRigidBody& probe, Reset&& reset) {
   for (int i = 0; i < kWarmupTicks; ++i) world.stepSimulation(kDt, 1, kDt);
@@ -351,7 +351,7 @@ void BM_AeroWorldAddAircraftAndFirstTick(benchmark::State& st) {
 }
 BENCHMARK(BM_AeroWorldAddAircraftAndFirstTick)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
 
-// Registered N by N (plain, glue only, full) so that the three cases a ratio
+// Registered N by N (plain, glue only, held deflections, full) so that the cases a ratio
 // compares run back to back.
 [[maybe_unused]] const bool registered_bullet = [] {
   for (int n : {1, 10, 100, 1000}) {
