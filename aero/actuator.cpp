@@ -2,7 +2,9 @@
 #include "aero/actuator.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstring>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
@@ -64,6 +66,18 @@ void check_dt(const std::string& channel, double dt_s) {
   return x + std::clamp(lag_change, -r * dt, r * dt);
 }
 
+/// One step of dt > 0 from x with the command u (checked finite) held; em1 = expm1(-dt / tau).
+inline double step_from(const ActuatorParams& p, double x, double u, double dt, double em1) {
+  const double y = p.rate_model == RateLimitModel::ExactContinuous ? exact_step(x, u, p.lag_s, p.rate_per_s, dt, em1)
+                                                                    : clamped_step(x, u, p.lag_s, p.rate_per_s, dt, em1);
+  return std::clamp(y, p.min, p.max);
+}
+
+/// expm1(-dt / tau); -1 for tau = 0 (the limit; the steps read it only for tau > 0).
+inline double lag_expm1(const ActuatorParams& p, double dt_s) {
+  return p.lag_s > 0.0 ? std::expm1(-dt_s / p.lag_s) : -1.0;
+}
+
 }  // namespace
 
 void validate_actuator_params(const ActuatorParams& p, const std::string& channel) {
@@ -108,26 +122,39 @@ double Actuator::step(double command, double dt_s) {
   return step_checked(command, dt_s);
 }
 
-[[gnu::always_inline]] inline double Actuator::step_checked(double command, double dt_s) {
+double Actuator::step_checked(double command, double dt_s) {
   if (dt_s == 0.0) return x_;
   if (dt_s != decay_dt_s_) {  // the same value every step of a run: computed once
-    decay_expm1_ = p_.lag_s > 0.0 ? std::expm1(-dt_s / p_.lag_s) : 0.0;
+    decay_expm1_ = lag_expm1(p_, dt_s);
     decay_dt_s_ = dt_s;
   }
-  const double x = p_.rate_model == RateLimitModel::ExactContinuous
-                       ? exact_step(x_, command, p_.lag_s, p_.rate_per_s, dt_s, decay_expm1_)
-                       : clamped_step(x_, command, p_.lag_s, p_.rate_per_s, dt_s, decay_expm1_);
-  x_ = std::clamp(x, p_.min, p_.max);
+  x_ = step_from(p_, x_, command, dt_s, decay_expm1_);
   return x_;
 }
+
+namespace {
+constexpr const char* kChannelName[ActuatorSet::kChannels] = {"elevator", "aileron", "rudder", "thrust"};
+
+std::array<double, ActuatorSet::kChannels> channels(const Controls& c) {
+  return {c.delta_e_rad, c.delta_a_rad, c.delta_r_rad, c.thrust_N};
+}
+}  // namespace
+
+const char* ActuatorSet::channel_name(int channel) { return kChannelName[channel]; }
 
 ActuatorSet::ActuatorSet(const ActuatorParams& elevator_params, const ActuatorParams& aileron_params,
                          const ActuatorParams& rudder_params, const ActuatorParams& thrust_params,
                          const Controls& initial)
-    : elevator(elevator_params, initial.delta_e_rad, "elevator"),
-      aileron(aileron_params, initial.delta_a_rad, "aileron"),
-      rudder(rudder_params, initial.delta_r_rad, "rudder"),
-      thrust(thrust_params, initial.thrust_N, "thrust") {}
+    : params_{elevator_params, aileron_params, rudder_params, thrust_params} {
+  const std::array<double, kChannels> x0 = channels(initial);
+  for (size_t i = 0; i < kChannels; ++i) {
+    validate_actuator_params(params_[i], kChannelName[i]);
+    check_position(params_[i], kChannelName[i], x0[i], "initial position");
+    lanes_.lo[i] = params_[i].min;
+    lanes_.hi[i] = params_[i].max;
+  }
+  lanes_.x = x0;
+}
 
 namespace {
 ActuatorParams thrust_params_of(const ThrustModel& t, double lag_s, double rate_N_s, RateLimitModel model) {
@@ -151,10 +178,8 @@ ActuatorSet::ActuatorSet(const Aircraft& aircraft, const ActuatorLags& lags, con
                   thrust_params_of(aircraft.thrust, lags.thrust_s, thrust_rate_N_s, model), initial) {}
 
 Controls ActuatorSet::step(const Controls& command, double dt_s) {
-  check_command(elevator.channel(), command.delta_e_rad);
-  check_command(aileron.channel(), command.delta_a_rad);
-  check_command(rudder.channel(), command.delta_r_rad);
-  check_command(thrust.channel(), command.thrust_N);
+  const std::array<double, kChannels> u = channels(command);
+  for (size_t i = 0; i < kChannels; ++i) check_command(kChannelName[i], u[i]);
   if (!(dt_s >= 0.0) || !std::isfinite(dt_s))
     throw std::invalid_argument("actuator set: time step dt_s = " + number(dt_s) + " must be finite and >= 0");
   Controls out;
@@ -162,26 +187,93 @@ Controls ActuatorSet::step(const Controls& command, double dt_s) {
   return out;
 }
 
-void ActuatorSet::step_prechecked(const Controls& command, double dt_s, Controls& out) {
-  out.delta_e_rad = elevator.step_checked(command.delta_e_rad, dt_s);
-  out.delta_a_rad = aileron.step_checked(command.delta_a_rad, dt_s);
-  out.delta_r_rad = rudder.step_checked(command.delta_r_rad, dt_s);
-  out.thrust_N = thrust.step_checked(command.thrust_N, dt_s);
+// The fast path's condition per channel: the exact step is the lag step
+// x+ = x - e em1 (e = u - x) when e = 0 or |e| <= r tau (the rate limit
+// inactive, actuator.h), and for tau = 0 x+ = x + e = x - e (-1) when
+// |e| <= r dt. dt = 0 and ClampStepChange take the general step (band -1).
+void ActuatorSet::set_dt(double dt_s) {
+  for (size_t i = 0; i < kChannels; ++i) {
+    const ActuatorParams& p = params_[i];
+    lanes_.em1[i] = lag_expm1(p, dt_s);
+    const bool lag_path = dt_s > 0.0 && p.rate_model == RateLimitModel::ExactContinuous;
+    lanes_.band[i] = !lag_path ? -1.0 : p.lag_s > 0.0 ? p.rate_per_s * p.lag_s : p.rate_per_s * dt_s;
+  }
+  lanes_.dt_s = dt_s;
 }
 
-Controls ActuatorSet::position() const {
-  return {elevator.position(), aileron.position(), rudder.position(), thrust.position()};
+namespace {
+// Two channels in the lanes of one vector (GCC / Clang vector extensions: an
+// SSE2 register on x86-64, plain scalars on a target without one). A
+// comparison gives a lane all ones where it holds; select picks bit for bit.
+using Pair = double __attribute__((vector_size(16)));
+using PairMask = decltype(Pair{} < Pair{});
+
+inline Pair load_pair(const double* p) {
+  Pair v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
 }
+inline Pair select(PairMask m, Pair a, Pair b) {
+  return std::bit_cast<Pair>((m & std::bit_cast<PairMask>(a)) | (~m & std::bit_cast<PairMask>(b)));
+}
+
+// Two channels (x, u, em1, band, lo, hi of each) as one vector: the lag step
+// x - e em1 (x itself for e = 0), clamped as std::clamp(lag, lo, hi), in
+// `y`; the result all ones where |e| <= band, lo <= u <= hi and u is finite
+// (u - u = 0), no branch.
+inline PairMask lag_pair(Pair u, const double* x_p, const double* em1_p, const double* band_p, const double* lo_p,
+                         const double* hi_p, Pair& y) {
+  const Pair x = load_pair(x_p), lo = load_pair(lo_p), hi = load_pair(hi_p), band = load_pair(band_p);
+  const Pair e = u - x;
+  const Pair lag = select(e == Pair{}, x, x - e * load_pair(em1_p));
+  y = select(lag < lo, lo, select(hi < lag, hi, lag));
+  return (e <= band) & (-e <= band) & (u >= lo) & (u <= hi) & ((u - u) == Pair{});
+}
+}  // namespace
+
+bool ActuatorSet::step_if_within_limits(const Controls& command, double dt_s, Controls& out) {
+  // The command as four scalars in registers: a wide load of what the
+  // command source has just stored as scalars would stall store forwarding.
+  return step_lanes(command.delta_e_rad, command.delta_a_rad, command.delta_r_rad, command.thrust_N, dt_s, out);
+}
+
+bool ActuatorSet::step_lanes(double u_e, double u_a, double u_r, double u_T, double dt_s, Controls& out) {
+  if (dt_s != lanes_.dt_s) {
+    if (!(dt_s >= 0.0) || !std::isfinite(dt_s)) return false;
+    set_dt(dt_s);
+  }
+  Lanes& l = lanes_;
+  Pair y01, y23;
+  const PairMask ok = lag_pair(Pair{u_e, u_a}, &l.x[0], &l.em1[0], &l.band[0], &l.lo[0], &l.hi[0], y01) &
+                      lag_pair(Pair{u_r, u_T}, &l.x[2], &l.em1[2], &l.band[2], &l.lo[2], &l.hi[2], y23);
+  if ((ok[0] & ok[1]) == 0) return false;
+  std::memcpy(&l.x[0], &y01, sizeof y01);
+  std::memcpy(&l.x[2], &y23, sizeof y23);
+  out.delta_e_rad = y01[0];
+  out.delta_a_rad = y01[1];
+  out.delta_r_rad = y23[0];
+  out.thrust_N = y23[1];
+  return true;
+}
+
+void ActuatorSet::step_prechecked(const Controls& command, double dt_s, Controls& out) {
+  if (dt_s != lanes_.dt_s) set_dt(dt_s);
+  const double u[kChannels] = {command.delta_e_rad, command.delta_a_rad, command.delta_r_rad, command.thrust_N};
+  if (dt_s > 0.0) {
+    for (size_t i = 0; i < kChannels; ++i) lanes_.x[i] = step_from(params_[i], lanes_.x[i], u[i], dt_s, lanes_.em1[i]);
+  }
+  out.delta_e_rad = lanes_.x[0];
+  out.delta_a_rad = lanes_.x[1];
+  out.delta_r_rad = lanes_.x[2];
+  out.thrust_N = lanes_.x[3];
+}
+
+Controls ActuatorSet::position() const { return {lanes_.x[0], lanes_.x[1], lanes_.x[2], lanes_.x[3]}; }
 
 void ActuatorSet::reset(const Controls& position) {
-  check_position(elevator.params(), elevator.channel(), position.delta_e_rad, "reset position");
-  check_position(aileron.params(), aileron.channel(), position.delta_a_rad, "reset position");
-  check_position(rudder.params(), rudder.channel(), position.delta_r_rad, "reset position");
-  check_position(thrust.params(), thrust.channel(), position.thrust_N, "reset position");
-  elevator.reset(position.delta_e_rad);
-  aileron.reset(position.delta_a_rad);
-  rudder.reset(position.delta_r_rad);
-  thrust.reset(position.thrust_N);
+  const std::array<double, kChannels> x = channels(position);
+  for (size_t i = 0; i < kChannels; ++i) check_position(params_[i], kChannelName[i], x[i], "reset position");
+  lanes_.x = x;
 }
 
 }  // namespace aero

@@ -47,6 +47,7 @@
 // design asks for a NaN to stop the run with a clear status (the engine loop
 // catches at its boundary, never through Bullet). A throwing step leaves the
 // state unchanged.
+#include <array>
 #include <limits>
 #include <string>
 
@@ -97,10 +98,8 @@ class Actuator {
   const std::string& channel() const { return channel_; }
 
  private:
-  friend struct ActuatorSet;
-  /// step() after its checks (command finite, dt finite and >= 0). Defined
-  /// (inline) in actuator.cpp, the only file that calls it.
-  inline double step_checked(double command, double dt_s);
+  /// step() after its checks (command finite, dt finite and >= 0).
+  double step_checked(double command, double dt_s);
 
   // What a step reads, together (64 bytes); the message name after it.
   ActuatorParams p_;
@@ -116,9 +115,18 @@ struct ActuatorLags {
   double elevator_s = 0.0, aileron_s = 0.0, rudder_s = 0.0, thrust_s = 0.0;
 };
 
-/// The four actuators between a Controls command and the deflections.
-struct ActuatorSet {
+/// The four actuators between a Controls command and the deflections:
+/// channels 0..3 in Controls order (elevator, aileron, rudder, thrust), each
+/// the model of Actuator (the same step, bit for bit). Their positions, limits
+/// and step factors lie in arrays of four, so one pass over a few cache lines
+/// steps all four (step_if_within_limits: the command + actuator step of every
+/// engine substep, control/aircraft_chain.h).
+class ActuatorSet {
+ public:
+  static constexpr int kChannels = 4;
+
   /// Channels named "elevator", "aileron", "rudder", "thrust" in messages.
+  /// Throws std::invalid_argument as Actuator does.
   ActuatorSet(const ActuatorParams& elevator_params, const ActuatorParams& aileron_params,
               const ActuatorParams& rudder_params, const ActuatorParams& thrust_params,
               const Controls& initial);
@@ -136,6 +144,14 @@ struct ActuatorSet {
   /// deflections and thrust. All commands are checked before any channel moves,
   /// so a throw (naming the channel) leaves every channel unchanged.
   Controls step(const Controls& command, double dt_s);
+  /// The common case of a step in one branch-free pass: when dt_s is finite
+  /// and >= 0 and every command is finite, within its channel's position
+  /// limits [min, max] and on its lag (the rate limit inactive over the step),
+  /// steps as step() does, writes the positions to `out` and returns true;
+  /// otherwise returns false and changes nothing (the caller checks and takes
+  /// step() or step_prechecked()). For a ClampStepChange channel, or dt_s = 0,
+  /// it always returns false.
+  bool step_if_within_limits(const Controls& command, double dt_s, Controls& out);
   /// step() for a caller that has made its checks: every command finite and
   /// dt_s finite and >= 0 (control::AircraftChain checks each command against
   /// its limits first). The same result as step() for such arguments, written
@@ -144,9 +160,32 @@ struct ActuatorSet {
   void step_prechecked(const Controls& command, double dt_s, Controls& out);
 
   Controls position() const;
+  /// Sets the positions; throws std::invalid_argument (naming the channel, nothing changed) for one outside its limits.
   void reset(const Controls& position);
 
-  Actuator elevator, aileron, rudder, thrust;
+  /// Channel i's parameters and name, i in [0, kChannels) (Controls order).
+  const ActuatorParams& params(int channel) const { return params_[static_cast<size_t>(channel)]; }
+  static const char* channel_name(int channel);
+
+  /// Cache prefetches of what a step reads (a hint; changes nothing).
+  void prefetch() const noexcept {
+    __builtin_prefetch(&lanes_);
+    __builtin_prefetch(&lanes_.lo);
+    __builtin_prefetch(&lanes_.dt_s);
+  }
+
+ private:
+  void set_dt(double dt_s);  // lanes_.em1 and band for dt_s
+  bool step_lanes(double u_e, double u_a, double u_r, double u_T, double dt_s, Controls& out);
+
+  struct Lanes {
+    std::array<double, kChannels> x{};     // positions
+    std::array<double, kChannels> em1{};   // expm1(-dt / tau); -1 for tau = 0 (x - e em1 = u)
+    std::array<double, kChannels> band{};  // the lag step applies while |u - x| <= band (see set_dt)
+    std::array<double, kChannels> lo{}, hi{};  // position limits
+    double dt_s = -1.0;                        // the dt of em1 and band (< 0: none yet)
+  } lanes_;
+  std::array<ActuatorParams, kChannels> params_;
 };
 
 }  // namespace aero

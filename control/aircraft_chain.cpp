@@ -63,11 +63,6 @@ AircraftChain::AircraftChain(std::shared_ptr<const aero::AeroModel> model, const
       gust_(std::move(gust)),
       held_(actuators_.position()) {
   if (!command_ && !open_loop_) throw std::invalid_argument("AircraftChain: empty command source");
-  const aero::Actuator* act[4] = {&actuators_.elevator, &actuators_.aileron, &actuators_.rudder, &actuators_.thrust};
-  for (size_t i = 0; i < 4; ++i) {
-    min_[i] = act[i]->params().min;
-    max_[i] = act[i]->params().max;
-  }
 }
 
 void AircraftChain::begin_step(double t_s, double dt_s, const aero::RigidBodyState& s) {
@@ -90,10 +85,18 @@ void AircraftChain::begin_step(double t_s, double dt_s, const Eigen::Matrix3d& R
 }
 
 void AircraftChain::apply_command(double t_s, double dt_s, const aero::Controls& command) {
+  // The common case in one pass: every channel finite, within its limits and
+  // on its lag, so there is no saturation to track.
+  if (actuators_.step_if_within_limits(command, dt_s, held_)) {
+    saturated_s_.fill(0.0);
+    return;
+  }
   // Every channel finite and within its limits (limits may be infinite): no
   // saturation to track. Read channel by channel: a wide load of the command
   // the source has just stored as scalars would stall store forwarding.
-  const auto within = [this](size_t i, double c) { return std::isfinite(c) && c >= min_[i] && c <= max_[i]; };
+  const auto within = [this](int i, double c) {
+    return std::isfinite(c) && c >= actuators_.params(i).min && c <= actuators_.params(i).max;
+  };
   if (within(0, command.delta_e_rad) && within(1, command.delta_a_rad) && within(2, command.delta_r_rad) &&
       within(3, command.thrust_N)) {
     saturated_s_.fill(0.0);
@@ -116,7 +119,8 @@ void AircraftChain::check_saturation(double t_s, double dt_s, const aero::Contro
                               num(c(i)) + " at t = " + num(t_s) + " s");
     }
     const size_t k = static_cast<size_t>(i);
-    const bool out = c(i) > max_[k] || c(i) < min_[k];
+    const double min = actuators_.params(i).min, max = actuators_.params(i).max;
+    const bool out = c(i) > max || c(i) < min;
     if (!out) {
       saturated_s_[k] = 0.0;
       continue;
@@ -125,9 +129,9 @@ void AircraftChain::check_saturation(double t_s, double dt_s, const aero::Contro
     saturated_s_[k] += dt_s;
     // 1e-9 relative: a saturation of exactly max_saturation_s (a whole number of steps) does not trip.
     if (saturated_s_[k] > guards_.max_saturation_s * (1.0 + 1e-9)) {
-      const bool hi = c(i) > max_[k];
+      const bool hi = c(i) > max;
       throw std::domain_error("controller output saturated: command " + std::string(kChannel[i]) + " = " +
-                              shown(i, c(i)) + " beyond the " + (hi ? "max " : "min ") + shown(i, hi ? max_[k] : min_[k]) +
+                              shown(i, c(i)) + " beyond the " + (hi ? "max " : "min ") + shown(i, hi ? max : min) +
                               " since t = " + num(saturated_since_s_[k]) +
                               " s, longer than max_saturation_s = " + num(guards_.max_saturation_s) + " s, at t = " +
                               num(t_s) + " s");

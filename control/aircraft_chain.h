@@ -60,9 +60,7 @@ class AircraftChain {
   /// an engine stepping many chains, plugin/wrench_provider.h); changes nothing.
   /// Inline and unrolled: it runs for every aircraft, needed or not.
   void prefetch() const noexcept {
-    for (const aero::Actuator* a : {&actuators_.elevator, &actuators_.aileron, &actuators_.rudder, &actuators_.thrust})
-      __builtin_prefetch(a);  // its parameters and position (the message name lies after them)
-    __builtin_prefetch(&min_);
+    actuators_.prefetch();
     __builtin_prefetch(&open_loop_);
     __builtin_prefetch(&held_);
     __builtin_prefetch(&saturated_s_);
@@ -112,7 +110,6 @@ class AircraftChain {
   /// The two public constructors: exactly one of the two commands is given.
   AircraftChain(std::shared_ptr<const aero::AeroModel> model, const aero::SixDofParams& params,
                 aero::ActuatorSet actuators, CommandSource closed_loop, OpenLoopCommand open_loop, GustSource gust);
-  std::array<double, 4> min_{}, max_{};  // the actuators' position limits, per channel
   CommandSource command_;          // closed loop, or empty
   OpenLoopCommand open_loop_;      // open loop (when command_ is empty)
   GustSource gust_;

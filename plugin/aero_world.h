@@ -241,6 +241,7 @@ class AeroWorld {
   void on_pre_tick(btScalar dt) noexcept;
   // In the pass, aircraft are named by rank, their position in hot_.
   void apply(size_t rank, const Eigen::Matrix3d& R_UB, const Wrench& w);  // R_UB w, or a failure if not finite
+  void apply_lane(size_t rank, const Eigen::Matrix3d& R_UB, const aero::WrenchBatch& b, int lane);  // apply(lane)
   void finish_batch(PendingBatch& p);
   void fail_at(size_t rank, const std::string& reason, int id);  // keeps the lowest rank's failure of a substep
   void fail_threw(size_t rank, const std::exception* e);           // e nullptr: a non-std exception

@@ -15,14 +15,13 @@ using detail::vec;
 
 namespace {
 
-// F_B, M_B rotated to U and added to the body's force and torque.
+// F_B, M_B (N, N m; B axes) rotated to U and added to the body's force and torque.
 // In scalars, sums in Eigen's order (R_UB * F_B): see detail::read_state.
-inline void apply_finite(btRigidBody& b, const Eigen::Matrix3d& R_UB, const Eigen::Vector3d& F_B,
-                         const Eigen::Vector3d& M_B) {
+inline void apply_finite(btRigidBody& b, const Eigen::Matrix3d& R_UB, const double (&F_B)[3], const double (&M_B)[3]) {
   double F_U[3], M_U[3];
   for (int i = 0; i < 3; ++i) {
-    F_U[i] = R_UB(i, 0) * F_B(0) + R_UB(i, 1) * F_B(1) + R_UB(i, 2) * F_B(2);
-    M_U[i] = R_UB(i, 0) * M_B(0) + R_UB(i, 1) * M_B(1) + R_UB(i, 2) * M_B(2);
+    F_U[i] = R_UB(i, 0) * F_B[0] + R_UB(i, 1) * F_B[1] + R_UB(i, 2) * F_B[2];
+    M_U[i] = R_UB(i, 0) * M_B[0] + R_UB(i, 1) * M_B[1] + R_UB(i, 2) * M_B[2];
   }
   b.applyCentralForce(btVector3(F_U[0], F_U[1], F_U[2]));
   b.applyTorque(btVector3(M_U[0], M_U[1], M_U[2]));
@@ -30,6 +29,12 @@ inline void apply_finite(btRigidBody& b, const Eigen::Matrix3d& R_UB, const Eige
 
 inline Eigen::Vector3d lane_vector(const double (&rows)[3][aero::WrenchBatch::kLanes], int lane) {
   return {rows[0][lane], rows[1][lane], rows[2][lane]};
+}
+
+// x * 0 summed: NaN exactly when a term is not finite (detail::finite).
+inline bool finite3(const double (&a)[3], const double (&b)[3]) {
+  const double z = ((a[0] * 0.0 + a[1] * 0.0) + a[2] * 0.0) + ((b[0] * 0.0 + b[1] * 0.0) + b[2] * 0.0);
+  return z == z;
 }
 
 constexpr size_t kPrefetchAhead = 4;  // aircraft: ~0.2 us ahead, an L3 / DRAM latency
@@ -90,7 +95,22 @@ void AeroWorld::apply(size_t rank, const Eigen::Matrix3d& R_UB, const Wrench& w)
     return;
   }
   if (!status_.ok) return;  // a later aircraft failed already: gravity only for all (on_pre_tick)
-  apply_finite(*a.body, R_UB, w.F_B_N, w.M_B_N_m);
+  const double F_B[3] = {w.F_B_N(0), w.F_B_N(1), w.F_B_N(2)}, M_B[3] = {w.M_B_N_m(0), w.M_B_N_m(1), w.M_B_N_m(2)};
+  apply_finite(*a.body, R_UB, F_B, M_B);
+}
+
+// apply() for a lane of an evaluated batch, read from the batch's rows as
+// scalars: a Wrench built from them on the stack and reloaded as vectors
+// stalled store forwarding for every aircraft (perf annotate).
+void AeroWorld::apply_lane(size_t rank, const Eigen::Matrix3d& R_UB, const aero::WrenchBatch& b, int lane) {
+  const double F_B[3] = {b.F_B_N[0][lane], b.F_B_N[1][lane], b.F_B_N[2][lane]};
+  const double M_B[3] = {b.M_B_N_m[0][lane], b.M_B_N_m[1][lane], b.M_B_N_m[2][lane]};
+  if (!finite3(F_B, M_B)) {
+    apply(rank, R_UB, Wrench{lane_vector(b.F_B_N, lane), lane_vector(b.M_B_N_m, lane)});  // records the failure
+    return;
+  }
+  if (!status_.ok) return;  // as apply()
+  apply_finite(*hot_[rank].body, R_UB, F_B, M_B);
 }
 
 void AeroWorld::fail_threw(size_t rank, const std::exception* e) {
@@ -132,7 +152,7 @@ void AeroWorld::finish_batch(PendingBatch& p) {
     const PendingBatch::Slot& s = p.slots[static_cast<size_t>(i)];
     if (!still_counts(s.rank)) break;
     if (p.batch.vector_ok[i]) {  // promised finite (WrenchProvider::evaluate_batch); apply checks it all the same
-      apply(s.rank, s.R_UB, Wrench{lane_vector(p.batch.F_B_N, i), lane_vector(p.batch.M_B_N_m, i)});
+      apply_lane(s.rank, s.R_UB, p.batch, i);
       continue;
     }
     try {

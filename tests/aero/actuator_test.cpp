@@ -17,6 +17,7 @@
 #include <cstdio>
 #include <functional>
 #include <limits>
+#include <random>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -270,14 +271,14 @@ aero::Aircraft test_aircraft(double thrust_min_N, double thrust_max_N) {
 TEST(ActuatorSet, MapsTheAircraftLimitsAndLagsToTheRightChannels) {
   const aero::ActuatorLags lags{0.05, 0.04, 0.06, 0.5};
   ActuatorSet s(test_aircraft(0.0, 20000.0), lags, Controls{0.0, 0.0, 0.0, 5000.0}, 4000.0);
-  EXPECT_EQ(s.elevator.params().max, 0.3);
-  EXPECT_EQ(s.elevator.params().min, -0.4);
-  EXPECT_EQ(s.aileron.params().rate_per_s, 2.0);
-  EXPECT_EQ(s.rudder.params().lag_s, 0.06);
-  EXPECT_EQ(s.thrust.params().lag_s, 0.5);
-  EXPECT_EQ(s.thrust.params().max, 20000.0);
-  EXPECT_EQ(s.thrust.params().rate_per_s, 4000.0);
-  EXPECT_EQ(s.rudder.channel(), "rudder");
+  EXPECT_EQ(s.params(0).max, 0.3);
+  EXPECT_EQ(s.params(0).min, -0.4);
+  EXPECT_EQ(s.params(1).rate_per_s, 2.0);
+  EXPECT_EQ(s.params(2).lag_s, 0.06);
+  EXPECT_EQ(s.params(3).lag_s, 0.5);
+  EXPECT_EQ(s.params(3).max, 20000.0);
+  EXPECT_EQ(s.params(3).rate_per_s, 4000.0);
+  EXPECT_EQ(ActuatorSet::channel_name(2), "rudder");
 
   // One small step, each channel against its own closed form (rate limit inactive).
   const double dt = 0.01;
@@ -298,8 +299,8 @@ TEST(ActuatorSet, MapsTheAircraftLimitsAndLagsToTheRightChannels) {
 
 TEST(ActuatorSet, ThrustIsUnlimitedWhenTheAircraftStatesNoRange) {
   ActuatorSet s(test_aircraft(0.0, 0.0), aero::ActuatorLags{}, Controls{});
-  EXPECT_EQ(s.thrust.params().min, -kInf);
-  EXPECT_EQ(s.thrust.params().max, kInf);
+  EXPECT_EQ(s.params(3).min, -kInf);
+  EXPECT_EQ(s.params(3).max, kInf);
   EXPECT_EQ(s.step({0.0, 0.0, 0.0, -3.0e5}, 0.01).thrust_N, -3.0e5);  // no lag, no rate limit: at once
 }
 
@@ -316,6 +317,72 @@ TEST(ActuatorSet, ANonFiniteCommandOnOneChannelMovesNoChannel) {
   EXPECT_EQ(s.position().as_vector(), before.as_vector());
   EXPECT_THROW(ActuatorSet(test_aircraft(0.0, 20000.0), aero::ActuatorLags{-1.0, 0, 0, 0}, Controls{}),
                std::invalid_argument);
+}
+
+
+// The set's one-pass step (step_if_within_limits) and its general step
+// against four independent Actuators (each tested above against the closed
+// forms): the same positions bit for bit, over random commands that cross
+// the limits, ramp at the rate limit, sit exactly on the command and hold
+// NaN / inf, for lags 0 and > 0, rate limits finite and infinite, limits
+// finite and infinite, and both rate models. When the one-pass step declines,
+// nothing may have moved, and the general step is taken as the engines do.
+TEST(ActuatorSet, TheOnePassStepGivesTheSinglesActuatorsPositionsBitForBit) {
+  std::mt19937 rng(20261220);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const double dts[] = {1.0 / 240.0, 1.0 / 60.0, 0.0, 0.02};
+  int fast_steps = 0, general_steps = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    ActuatorParams p[4];
+    for (ActuatorParams& q : p) {
+      q.lag_s = unit(rng) < 0.25 ? 0.0 : 0.01 + 0.2 * unit(rng);
+      q.rate_per_s = unit(rng) < 0.3 ? kInf : 0.2 + 3.0 * unit(rng);
+      const bool limited = unit(rng) < 0.7;
+      q.min = limited ? -0.3 : -kInf;
+      q.max = limited ? 0.4 : kInf;
+      q.rate_model = unit(rng) < 0.2 ? RateLimitModel::ClampStepChange : RateLimitModel::ExactContinuous;
+    }
+    const Controls x0{0.01, -0.02, 0.0, 0.1};
+    ActuatorSet set(p[0], p[1], p[2], p[3], x0);
+    Actuator single[4] = {Actuator(p[0], x0.delta_e_rad), Actuator(p[1], x0.delta_a_rad),
+                          Actuator(p[2], x0.delta_r_rad), Actuator(p[3], x0.thrust_N)};
+    const double dt = dts[trial % 4];
+    for (int k = 0; k < 60; ++k) {
+      double u[4];
+      for (int i = 0; i < 4; ++i) {
+        const double r = unit(rng);
+        u[i] = r < 0.1 ? single[i].position()             // exactly on the position: e = 0
+               : r < 0.2 ? 1.5 * (unit(rng) - 0.5)         // large: the rate limit or the stops
+                         : single[i].position() + 0.01 * (unit(rng) - 0.5);  // small: the lag
+      }
+      if (trial % 10 == 3 && k == 30) u[k % 4] = trial % 20 == 3 ? kNaN : kInf;
+      const Controls c{u[0], u[1], u[2], u[3]};
+      const Controls before = set.position();
+      Controls out{-9.0, -9.0, -9.0, -9.0};
+      if (set.step_if_within_limits(c, dt, out)) {
+        ++fast_steps;
+      } else {
+        EXPECT_EQ(set.position().as_vector(), before.as_vector()) << "declined but moved";
+        EXPECT_EQ(out.as_vector(), Controls({-9.0, -9.0, -9.0, -9.0}).as_vector()) << "declined but wrote";
+        bool finite = true;
+        for (double v : u) finite = finite && std::isfinite(v);
+        if (!finite) {
+          EXPECT_THROW(set.step(c, dt), std::invalid_argument);
+          continue;  // the singles would throw too; skip the step on both
+        }
+        ++general_steps;
+        set.step_prechecked(c, dt, out);
+      }
+      for (int i = 0; i < 4; ++i) {
+        const double expected = single[i].step(u[i], dt);
+        EXPECT_EQ(out.as_vector()(i), expected) << "trial " << trial << " step " << k << " channel " << i;
+        EXPECT_EQ(set.position().as_vector()(i), expected);
+      }
+    }
+  }
+  // Both paths ran often enough for the comparison to mean something.
+  EXPECT_GT(fast_steps, 2000);
+  EXPECT_GT(general_steps, 2000);
 }
 
 }  // namespace
