@@ -231,12 +231,6 @@ inline PairMask lag_pair(Pair u, const double* x_p, const double* em1_p, const d
 }
 }  // namespace
 
-bool ActuatorSet::step_if_within_limits(const Controls& command, double dt_s, Controls& out) {
-  // The command as four scalars in registers: a wide load of what the
-  // command source has just stored as scalars would stall store forwarding.
-  return step_lanes(command.delta_e_rad, command.delta_a_rad, command.delta_r_rad, command.thrust_N, dt_s, out);
-}
-
 bool ActuatorSet::step_lanes(double u_e, double u_a, double u_r, double u_T, double dt_s, Controls& out) {
   if (dt_s != lanes_.dt_s) {
     if (!(dt_s >= 0.0) || !std::isfinite(dt_s)) return false;

@@ -151,7 +151,11 @@ class ActuatorSet {
   /// otherwise returns false and changes nothing (the caller checks and takes
   /// step() or step_prechecked()). For a ClampStepChange channel, or dt_s = 0,
   /// it always returns false.
-  bool step_if_within_limits(const Controls& command, double dt_s, Controls& out);
+  bool step_if_within_limits(const Controls& command, double dt_s, Controls& out) {
+    // The command as four scalars in registers: a wide load of what the
+    // command source has just stored as scalars would stall store forwarding.
+    return step_lanes(command.delta_e_rad, command.delta_a_rad, command.delta_r_rad, command.thrust_N, dt_s, out);
+  }
   /// step() for a caller that has made its checks: every command finite and
   /// dt_s finite and >= 0 (control::AircraftChain checks each command against
   /// its limits first). The same result as step() for such arguments, written

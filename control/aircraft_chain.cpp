@@ -65,6 +65,16 @@ AircraftChain::AircraftChain(std::shared_ptr<const aero::AeroModel> model, const
   if (!command_ && !open_loop_) throw std::invalid_argument("AircraftChain: empty command source");
 }
 
+// The common case in one pass (inlined into begin_step): every channel
+// finite, within its limits and on its lag, so there is no saturation to track.
+inline void AircraftChain::apply_command(double t_s, double dt_s, const aero::Controls& command) {
+  if (actuators_.step_if_within_limits(command, dt_s, held_)) {
+    saturated_s_.fill(0.0);
+    return;
+  }
+  apply_command_general(t_s, dt_s, command);
+}
+
 void AircraftChain::begin_step(double t_s, double dt_s, const aero::RigidBodyState& s) {
   apply_command(t_s, dt_s, command_ ? command_(t_s, s) : open_loop_(t_s));
   if (gust_) {
@@ -84,13 +94,7 @@ void AircraftChain::begin_step(double t_s, double dt_s, const Eigen::Matrix3d& R
   }
 }
 
-void AircraftChain::apply_command(double t_s, double dt_s, const aero::Controls& command) {
-  // The common case in one pass: every channel finite, within its limits and
-  // on its lag, so there is no saturation to track.
-  if (actuators_.step_if_within_limits(command, dt_s, held_)) {
-    saturated_s_.fill(0.0);
-    return;
-  }
+void AircraftChain::apply_command_general(double t_s, double dt_s, const aero::Controls& command) {
   // Every channel finite and within its limits (limits may be infinite): no
   // saturation to track. Read channel by channel: a wide load of the command
   // the source has just stored as scalars would stall store forwarding.

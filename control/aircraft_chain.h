@@ -105,6 +105,8 @@ class AircraftChain {
   aero::ActuatorSet actuators_;
   /// Throws for a non-finite or too long saturated command, then steps the actuators.
   void apply_command(double t_s, double dt_s, const aero::Controls& command);
+  /// apply_command when the actuators' one-pass step declines (a limit, the rate limit, a bad value).
+  [[gnu::noinline]] void apply_command_general(double t_s, double dt_s, const aero::Controls& command);
   /// apply_command's checks for a command with a channel outside its limits (or not finite).
   void check_saturation(double t_s, double dt_s, const aero::Controls& command);
   /// The two public constructors: exactly one of the two commands is given.

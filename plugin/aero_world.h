@@ -242,6 +242,7 @@ class AeroWorld {
   // In the pass, aircraft are named by rank, their position in hot_.
   void apply(size_t rank, const Eigen::Matrix3d& R_UB, const Wrench& w);  // R_UB w, or a failure if not finite
   void apply_lane(size_t rank, const Eigen::Matrix3d& R_UB, const aero::WrenchBatch& b, int lane);  // apply(lane)
+  [[gnu::cold, gnu::noinline]] void fail_non_finite(size_t rank, const Wrench& w);  // apply's failure
   void finish_batch(PendingBatch& p);
   void fail_at(size_t rank, const std::string& reason, int id);  // keeps the lowest rank's failure of a substep
   void fail_threw(size_t rank, const std::exception* e);           // e nullptr: a non-std exception

@@ -10,7 +10,6 @@
 
 namespace plugin {
 
-using detail::finite;
 using detail::vec;
 
 namespace {
@@ -85,18 +84,22 @@ bool AeroWorld::still_counts(size_t rank) const {
   return status_.ok || (fail_substep_ == substeps_ && rank < fail_rank_);
 }
 
+void AeroWorld::fail_non_finite(size_t rank, const Wrench& w) {
+  const int id = hot_[rank].id;
+  fail_at(rank,
+          "aircraft " + std::to_string(id) + ": wrench provider returned a non-finite wrench F_B = " + vec(w.F_B_N) +
+              " N, M_B = " + vec(w.M_B_N_m) + " N m",
+          id);
+}
+
 void AeroWorld::apply(size_t rank, const Eigen::Matrix3d& R_UB, const Wrench& w) {
-  const Hot& a = hot_[rank];
-  if (!finite(w)) {
-    fail_at(rank,
-            "aircraft " + std::to_string(a.id) + ": wrench provider returned a non-finite wrench F_B = " +
-                vec(w.F_B_N) + " N, M_B = " + vec(w.M_B_N_m) + " N m",
-            a.id);
+  const double F_B[3] = {w.F_B_N(0), w.F_B_N(1), w.F_B_N(2)}, M_B[3] = {w.M_B_N_m(0), w.M_B_N_m(1), w.M_B_N_m(2)};
+  if (!finite3(F_B, M_B)) {
+    fail_non_finite(rank, w);
     return;
   }
   if (!status_.ok) return;  // a later aircraft failed already: gravity only for all (on_pre_tick)
-  const double F_B[3] = {w.F_B_N(0), w.F_B_N(1), w.F_B_N(2)}, M_B[3] = {w.M_B_N_m(0), w.M_B_N_m(1), w.M_B_N_m(2)};
-  apply_finite(*a.body, R_UB, F_B, M_B);
+  apply_finite(*hot_[rank].body, R_UB, F_B, M_B);
 }
 
 // apply() for a lane of an evaluated batch, read from the batch's rows as
@@ -106,7 +109,7 @@ void AeroWorld::apply_lane(size_t rank, const Eigen::Matrix3d& R_UB, const aero:
   const double F_B[3] = {b.F_B_N[0][lane], b.F_B_N[1][lane], b.F_B_N[2][lane]};
   const double M_B[3] = {b.M_B_N_m[0][lane], b.M_B_N_m[1][lane], b.M_B_N_m[2][lane]};
   if (!finite3(F_B, M_B)) {
-    apply(rank, R_UB, Wrench{lane_vector(b.F_B_N, lane), lane_vector(b.M_B_N_m, lane)});  // records the failure
+    fail_non_finite(rank, Wrench{lane_vector(b.F_B_N, lane), lane_vector(b.M_B_N_m, lane)});
     return;
   }
   if (!status_.ok) return;  // as apply()

@@ -23,10 +23,6 @@ inline bool finite(const aero::RigidBodyState& x) {
                    (x.w_B_rad_s * 0.0).sum();
   return z == z;
 }
-inline bool finite(const Wrench& w) {
-  const double z = (w.F_B_N * 0.0).sum() + (w.M_B_N_m * 0.0).sum();
-  return z == z;
-}
 
 inline std::string vec(const Eigen::Vector3d& v) {
   std::ostringstream os;
