@@ -10,7 +10,7 @@ target_link_libraries(aerobullet_aero PUBLIC Eigen3::Eigen PRIVATE yaml-cpp $<BU
 # The lane-parallel wrench kernel (six_dof_wrench_batch.h): AVX-512 code in
 # a file of its own (six_dof_wrench_batch_avx512.cpp, -mavx512f, called only
 # after a CPU check) calling glibc's vector math library (libmvec's AVX-512
-# atan and asin: glibc >= 2.35), with no contraction into FMA so its lanes do
+# atan and asin: glibc >= 2.35; exp and log), with no contraction into FMA so its lanes do
 # the scalar path's operations. Without such a libmvec the kernel is left out
 # and every lane takes the scalar path. Out of the unity batches: own flags.
 include(CheckCXXSourceCompiles)
@@ -21,13 +21,15 @@ check_cxx_source_compiles("
 extern \"C\" {
 __m512d _ZGVeN8v_atan(__m512d x);
 __m512d _ZGVeN8v_asin(__m512d x);
-__m512d _ZGVeN8vv_pow(__m512d x, __m512d y);
+__m512d _ZGVeN8v_exp(__m512d x);
+__m512d _ZGVeN8v_log(__m512d x);
 }
 int main() {
   __m512d (*volatile a)(__m512d) = _ZGVeN8v_atan;
   __m512d (*volatile b)(__m512d) = _ZGVeN8v_asin;
-  __m512d (*volatile c)(__m512d, __m512d) = _ZGVeN8vv_pow;
-  return (a && b && c) ? 0 : 1;
+  __m512d (*volatile c)(__m512d) = _ZGVeN8v_exp;
+  __m512d (*volatile d)(__m512d) = _ZGVeN8v_log;
+  return (a && b && c && d) ? 0 : 1;
 }" AEROBULLET_HAVE_LIBMVEC_AVX512)
 unset(CMAKE_REQUIRED_LIBRARIES)
 unset(CMAKE_REQUIRED_FLAGS)

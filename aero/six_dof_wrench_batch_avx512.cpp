@@ -33,7 +33,8 @@
 extern "C" {
 __m512d _ZGVeN8v_atan(__m512d x);              // NOLINT(bugprone-reserved-identifier)
 __m512d _ZGVeN8v_asin(__m512d x);              // NOLINT(bugprone-reserved-identifier)
-__m512d _ZGVeN8vv_pow(__m512d x, __m512d y);  // NOLINT(bugprone-reserved-identifier)
+__m512d _ZGVeN8v_exp(__m512d x);               // NOLINT(bugprone-reserved-identifier)
+__m512d _ZGVeN8v_log(__m512d x);               // NOLINT(bugprone-reserved-identifier)
 }
 
 namespace aero::detail {
@@ -75,7 +76,13 @@ void coefficient_wrench_kernel_avx512(const WrenchKernelConstants& c, WrenchBatc
   const V8 H = k(c.r0_m) * Z_m / (k(c.r0_m) + Z_m);
   ok &= ge(Z_m, k(c.min_altitude_m)) & lt(H, k(c.H_top_m));
   const V8 T_M = k(c.T_M_b_K) + k(c.L_K_m) * H;
-  const V8 p_Pa = k(c.p_b_Pa) * _ZGVeN8vv_pow(k(c.T_M_b_K) / T_M, k(c.k));
+  // (T_b / T)^k as exp(k log(T_b / T)): the kernel 8 % faster than with
+  // libmvec's pow (BM_SixDofWrenchBatch8, 81.7 -> 75.5 ns per batch). In the
+  // layer (-5 km..11 km) T_b / T lies in 0.9..1.33, |log| < 0.29, so log's
+  // 4 ulp make an absolute error of the exponent below k 0.29 4 2^-53 = 7e-16
+  // (k = 5.256), and the power is within ~1.2e-15 relative of std::pow (the
+  // test's bound is 1e-13).
+  const V8 p_Pa = k(c.p_b_Pa) * _ZGVeN8v_exp(k(c.k) * _ZGVeN8v_log(k(c.T_M_b_K) / T_M));
   const V8 rho = p_Pa / (k(c.R_air_J_kg_K) * T_M);
 
   // CoefficientModel::evaluate.

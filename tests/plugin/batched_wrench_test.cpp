@@ -4,7 +4,7 @@
 // sharing a coefficient model evaluated eight at a time) and once with the
 // same chains behind a provider that has no batch key (each wrench through
 // chain.wrench, the scalar six_dof_wrench). The reference is the unbatched run;
-// the two may differ only by the few ulp of libmvec's atan/asin/pow
+// the two may differ only by the few ulp of libmvec's atan/asin/exp/log
 // (aero/six_dof_wrench_batch.h), so the trajectories must agree to rounding.
 #include <gtest/gtest.h>
 
