@@ -267,6 +267,8 @@ class AeroWorld {
   std::vector<Hot> hot_;  // one per aircraft, ascending id (see Hot)
   std::vector<Eigen::Matrix3d> R_BP_;  // principal axes of the aircraft with Ixz != 0 (Hot::principal)
   std::vector<PendingBatch> batches_;  // one per batch key among hot_'s providers
+  BodyState single_x_;                 // the pass's scratch for an aircraft outside a batch (no init per substep)
+  Eigen::Matrix3d single_R_UB_ = Eigen::Matrix3d::Identity();
   std::vector<std::pair<const btCollisionObject*, const Aircraft*>> by_body_;  // sorted by body: aircraft_of
   int next_id_ = 0;
   RunStatus status_;

@@ -189,8 +189,6 @@ void AeroWorld::on_pre_tick(btScalar dt) noexcept {
   // to gravity only (rare path), the later ones get gravity only (!status_.ok).
   const bool ok_before = status_.ok;
   for (PendingBatch& p : batches_) p.batch.n = 0;
-  BodyState x_single;
-  Eigen::Matrix3d R_UB_single;
   for (size_t rank = 0; rank < hot_.size(); ++rank) {
     Hot& a = hot_[rank];
     btRigidBody& b = *a.body;
@@ -208,8 +206,8 @@ void AeroWorld::on_pre_tick(btScalar dt) noexcept {
     if (!status_.ok) continue;
     PendingBatch* p = a.group >= 0 ? &batches_[static_cast<size_t>(a.group)] : nullptr;
     PendingBatch::Slot* slot = p ? &p->slots[static_cast<size_t>(p->batch.n)] : nullptr;
-    BodyState& x = slot ? slot->x : x_single;  // a batched aircraft's state is read into its slot
-    Eigen::Matrix3d& R_UB = slot ? slot->R_UB : R_UB_single;
+    BodyState& x = slot ? slot->x : single_x_;  // a batched aircraft's state is read into its slot
+    Eigen::Matrix3d& R_UB = slot ? slot->R_UB : single_R_UB_;
     try {
       const Eigen::Matrix3d* R_BP = a.principal < 0 ? nullptr : &R_BP_[static_cast<size_t>(a.principal)];
       if (!detail::read_state(frame_, b, R_BP, x, R_UB)) {
