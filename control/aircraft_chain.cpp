@@ -45,19 +45,19 @@ std::string num(double x) {
 const char* to_string(ValidityAction action) { return action == ValidityAction::Stop ? "stop" : "warn"; }
 
 AircraftChain::AircraftChain(std::shared_ptr<const aero::AeroModel> model, const aero::SixDofParams& params,
-                             aero::ActuatorSet actuators, CommandSource command, GustSource gust)
-    : AircraftChain(std::move(model), params, std::move(actuators), std::move(command), {}, std::move(gust)) {}
+                             const aero::ActuatorSet& actuators, CommandSource command, GustSource gust)
+    : AircraftChain(std::move(model), params, actuators, std::move(command), {}, std::move(gust)) {}
 
 AircraftChain::AircraftChain(std::shared_ptr<const aero::AeroModel> model, const aero::SixDofParams& params,
-                             aero::ActuatorSet actuators, OpenLoopCommand command, GustSource gust)
-    : AircraftChain(std::move(model), params, std::move(actuators), {}, std::move(command), std::move(gust)) {}
+                             const aero::ActuatorSet& actuators, OpenLoopCommand command, GustSource gust)
+    : AircraftChain(std::move(model), params, actuators, {}, std::move(command), std::move(gust)) {}
 
 AircraftChain::AircraftChain(std::shared_ptr<const aero::AeroModel> model, const aero::SixDofParams& params,
-                             aero::ActuatorSet actuators, CommandSource closed_loop, OpenLoopCommand open_loop,
+                             const aero::ActuatorSet& actuators, CommandSource closed_loop, OpenLoopCommand open_loop,
                              GustSource gust)
     : model_(std::move(model)),
       k_(params),
-      actuators_(std::move(actuators)),
+      actuators_(actuators),
       command_(std::move(closed_loop)),
       open_loop_(std::move(open_loop)),
       gust_(std::move(gust)),

@@ -37,12 +37,12 @@ class AircraftChain {
  public:
   /// params carries the mass properties, gravity and steady wind.
   AircraftChain(std::shared_ptr<const aero::AeroModel> model, const aero::SixDofParams& params,
-                aero::ActuatorSet actuators, CommandSource command, GustSource gust = {});
+                const aero::ActuatorSet& actuators, CommandSource command, GustSource gust = {});
   /// The same with an open-loop command: command_reads_state() is false, so an
   /// engine holding the attitude as a matrix may start steps without forming
   /// the state's quaternion (begin_step with R_NB).
   AircraftChain(std::shared_ptr<const aero::AeroModel> model, const aero::SixDofParams& params,
-                aero::ActuatorSet actuators, OpenLoopCommand command, GustSource gust = {});
+                const aero::ActuatorSet& actuators, OpenLoopCommand command, GustSource gust = {});
 
   /// Starts the step [t, t + dt] at state s (see the timing convention).
   /// Throws std::domain_error (engines turn it into the run's status) when the
@@ -111,7 +111,7 @@ class AircraftChain {
   void check_saturation(double t_s, double dt_s, const aero::Controls& command);
   /// The two public constructors: exactly one of the two commands is given.
   AircraftChain(std::shared_ptr<const aero::AeroModel> model, const aero::SixDofParams& params,
-                aero::ActuatorSet actuators, CommandSource closed_loop, OpenLoopCommand open_loop, GustSource gust);
+                const aero::ActuatorSet& actuators, CommandSource closed_loop, OpenLoopCommand open_loop, GustSource gust);
   CommandSource command_;          // closed loop, or empty
   OpenLoopCommand open_loop_;      // open loop (when command_ is empty)
   GustSource gust_;
