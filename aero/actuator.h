@@ -187,7 +187,7 @@ class ActuatorSet {
     std::array<double, kChannels> em1{};   // expm1(-dt / tau); -1 for tau = 0 (x - e em1 = u)
     std::array<double, kChannels> band{};  // the lag step applies while |u - x| <= band (see set_dt)
     std::array<double, kChannels> lo{}, hi{};  // position limits
-    double dt_s = -1.0;                        // the dt of em1 and band (< 0: none yet)
+    double dt_s = std::numeric_limits<double>::quiet_NaN();  // the dt of em1 and band (NaN: none yet)
   } lanes_;
   std::array<ActuatorParams, kChannels> params_;
 };

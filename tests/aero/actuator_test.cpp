@@ -380,6 +380,15 @@ TEST(ActuatorSet, TheOnePassStepGivesTheSinglesActuatorsPositionsBitForBit) {
       }
     }
   }
+  // A bad dt is declined before anything is cached, even at the first step
+  // and with every command on its position (where any lag step is a no-op).
+  for (const double bad_dt : {-1.0, kNaN, kInf}) {
+    ActuatorSet fresh(params(0.05, -1, 1, 2), params(0.05, -1, 1, 2), params(0.0, -1, 1, 2), params(0.5, -kInf, kInf, kInf),
+                      Controls{0.1, 0.0, 0.0, 10.0});
+    Controls out;
+    EXPECT_FALSE(fresh.step_if_within_limits(fresh.position(), bad_dt, out)) << bad_dt;
+    EXPECT_THROW(fresh.step(fresh.position(), bad_dt), std::invalid_argument) << bad_dt;
+  }
   // Both paths ran often enough for the comparison to mean something.
   EXPECT_GT(fast_steps, 2000);
   EXPECT_GT(general_steps, 2000);
