@@ -9,6 +9,13 @@
 #include <stdexcept>
 #include <utility>
 
+// No contraction of x - e * em1 into an FMA (clang's default where the target
+// has one): the one-pass step and the single Actuator's step must round alike.
+// GCC in ISO mode (no CMAKE_CXX_EXTENSIONS) does not contract.
+#if defined(__clang__)
+#pragma clang fp contract(off)
+#endif
+
 namespace aero {
 namespace {
 
@@ -140,7 +147,10 @@ std::array<double, ActuatorSet::kChannels> channels(const Controls& c) {
 }
 }  // namespace
 
-const char* ActuatorSet::channel_name(int channel) { return kChannelName[channel]; }
+const char* ActuatorSet::channel_name(int channel) {
+  if (channel < 0 || channel >= kChannels) throw std::out_of_range("ActuatorSet: no channel " + std::to_string(channel));
+  return kChannelName[channel];
+}
 
 ActuatorSet::ActuatorSet(const ActuatorParams& elevator_params, const ActuatorParams& aileron_params,
                          const ActuatorParams& rudder_params, const ActuatorParams& thrust_params,
@@ -198,7 +208,9 @@ void ActuatorSet::set_dt(double dt_s) {
     const bool lag_path = dt_s > 0.0 && p.rate_model == RateLimitModel::ExactContinuous;
     lanes_.band[i] = !lag_path ? -1.0 : p.lag_s > 0.0 ? p.rate_per_s * p.lag_s : p.rate_per_s * dt_s;
   }
-  lanes_.dt_s = dt_s;
+  // Only a valid dt is cached: the one-pass step trusts a cached dt unchecked
+  // (step_prechecked, whose caller promises a valid one, comes here too).
+  lanes_.dt_s = dt_s >= 0.0 && std::isfinite(dt_s) ? dt_s : std::numeric_limits<double>::quiet_NaN();
 }
 
 namespace {

@@ -167,8 +167,9 @@ class ActuatorSet {
   /// Sets the positions; throws std::invalid_argument (naming the channel, nothing changed) for one outside its limits.
   void reset(const Controls& position);
 
-  /// Channel i's parameters and name, i in [0, kChannels) (Controls order).
-  const ActuatorParams& params(int channel) const { return params_[static_cast<size_t>(channel)]; }
+  /// Channel i's parameters and name, i in [0, kChannels) (Controls order;
+  /// std::out_of_range otherwise).
+  const ActuatorParams& params(int channel) const { return params_.at(static_cast<size_t>(channel)); }
   static const char* channel_name(int channel);
 
   /// Cache prefetches of what a step reads (a hint; changes nothing).

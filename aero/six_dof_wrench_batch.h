@@ -9,7 +9,7 @@
 // calls libm: atan(w/u), asin(v/V) and the troposphere's power (T_b/T)^k
 // come from glibc's vector math library libmvec (_ZGVeN8v_atan,
 // _ZGVeN8v_asin, and the power as _ZGVeN8v_exp(k _ZGVeN8v_log(T_b/T)): each
-// documented to <= 4 ulp, the power to ~1e-15 relative); every other operation is the scalar path's, in its
+// documented to <= 4 ulp, the power to ~3e-15 relative); every other operation is the scalar path's, in its
 // order, without contraction into FMA. So a lane agrees with six_dof_wrench to
 // a few ulp of alpha, beta and rho (relative 1e-14 of the wrench, tested in
 // tests/aero/six_dof_wrench_batch_test.cpp), and a lane's result does not

@@ -79,9 +79,9 @@ void coefficient_wrench_kernel_avx512(const WrenchKernelConstants& c, WrenchBatc
   // (T_b / T)^k as exp(k log(T_b / T)): the kernel 8 % faster than with
   // libmvec's pow (BM_SixDofWrenchBatch8, 81.7 -> 75.5 ns per batch). In the
   // layer (-5 km..11 km) T_b / T lies in 0.9..1.33, |log| < 0.29, so log's
-  // 4 ulp make an absolute error of the exponent below k 0.29 4 2^-53 = 7e-16
-  // (k = 5.256), and the power is within ~1.2e-15 relative of std::pow (the
-  // test's bound is 1e-13).
+  // 4 ulp make an absolute error of the exponent below k 0.29 4 2^-52 = 1.4e-15
+  // (k = 5.256), and with exp's own 4 ulp the power is within ~2.5e-15
+  // relative of std::pow (the test's bound is 1e-13).
   const V8 p_Pa = k(c.p_b_Pa) * _ZGVeN8v_exp(k(c.k) * _ZGVeN8v_log(k(c.T_M_b_K) / T_M));
   const V8 rho = p_Pa / (k(c.R_air_J_kg_K) * T_M);
 

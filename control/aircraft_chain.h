@@ -104,7 +104,7 @@ class AircraftChain {
   aero::RigidBodyConstants k_;
   aero::ActuatorSet actuators_;
   /// Throws for a non-finite or too long saturated command, then steps the actuators.
-  void apply_command(double t_s, double dt_s, const aero::Controls& command);
+  inline void apply_command(double t_s, double dt_s, const aero::Controls& command);  // defined in the .cpp (its only caller)
   /// apply_command when the actuators' one-pass step declines (a limit, the rate limit, a bad value).
   [[gnu::noinline]] void apply_command_general(double t_s, double dt_s, const aero::Controls& command);
   /// apply_command's checks for a command with a channel outside its limits (or not finite).

@@ -278,7 +278,7 @@ TEST(ActuatorSet, MapsTheAircraftLimitsAndLagsToTheRightChannels) {
   EXPECT_EQ(s.params(3).lag_s, 0.5);
   EXPECT_EQ(s.params(3).max, 20000.0);
   EXPECT_EQ(s.params(3).rate_per_s, 4000.0);
-  EXPECT_EQ(ActuatorSet::channel_name(2), "rudder");
+  EXPECT_STREQ(ActuatorSet::channel_name(2), "rudder");
 
   // One small step, each channel against its own closed form (rate limit inactive).
   const double dt = 0.01;
