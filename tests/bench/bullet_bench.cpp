@@ -37,6 +37,10 @@
 //                                the per-substep command and actuator step:
 //                                with WrenchOnly, splits the plugin's cost
 //                                into glue, wrench, and command + actuators.
+//                                (Its aircraft damp their rates below 0.001
+//                                rad/s, where Bullet skips a sine: about 1
+//                                point of Bullet's work falls to the command
+//                                + actuator share; README "Measured figures".)
 //   *AircraftSettings/N:         plain, glue only and full with plugin/world_settings.h on both
 //                                sides (dbvt velocity prediction 1, no continuous
 //                                AABBs, no motion states): the ratios with
