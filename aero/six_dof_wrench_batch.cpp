@@ -1,6 +1,6 @@
 // The lane-parallel six_dof_wrench for the coefficient model: the lanes'
-// inputs, the CPU check and the dispatch to the AVX-512 kernel
-// (six_dof_wrench_batch_avx512.cpp); what it computes and how it may differ
+// inputs, the CPU check and the dispatch to the AVX-512 and AVX2 kernels
+// (six_dof_wrench_batch_avx512.cpp, six_dof_wrench_batch_avx2.cpp); what it computes and how it may differ
 // from the scalar path: six_dof_wrench_batch.h.
 #include "aero/six_dof_wrench_batch.h"
 
@@ -28,24 +28,66 @@ void set_lane(WrenchBatch& b, int i, const Eigen::Vector3d& v_B, const Eigen::Ve
   b.g_m_s2[i] = p.g_m_s2;
 }
 
-#if defined(AEROBULLET_HAVE_LIBMVEC_AVX512)  // set by aero/CMakeLists.txt with the kernel's file
-bool wrench_batch_vectorized() {
-  static const bool yes = __builtin_cpu_supports("avx512f");
-  return yes;
+// The kernels this build has (aero/CMakeLists.txt sets the macros with their
+// files) that this CPU runs.
+namespace {
+struct Kernels {
+  bool avx512 = false, avx2 = false;
+};
+const Kernels& kernels() {
+  static const Kernels k = [] {
+    Kernels r;
+#if defined(AEROBULLET_HAVE_LIBMVEC_AVX512)
+    r.avx512 = __builtin_cpu_supports("avx512f");
+#endif
+#if defined(AEROBULLET_HAVE_LIBMVEC_AVX2)
+    r.avx2 = __builtin_cpu_supports("avx2");
+#endif
+    return r;
+  }();
+  return k;
+}
+}  // namespace
+
+bool wrench_kernel_available(WrenchKernel kernel) {
+  switch (kernel) {
+    case WrenchKernel::Best:
+      return kernels().avx512 || kernels().avx2;
+    case WrenchKernel::Avx2:
+      return kernels().avx2;
+    case WrenchKernel::Avx512:
+      return kernels().avx512;
+  }
+  return false;
 }
 
-void coefficient_wrench_batch(const CoefficientModel& model, WrenchBatch& batch) {
-  if (batch.n <= 0 || batch.n > WrenchBatch::kLanes || !wrench_batch_vectorized()) {
+bool wrench_batch_vectorized() { return wrench_kernel_available(WrenchKernel::Best); }
+
+// Best: up to four lanes the AVX2 kernel where the CPU runs it (on this
+// project's AVX-512 machine it takes about half the eight-lane kernel's time,
+// tests/bench/aero_bench.cpp BM_SixDofWrenchBatch); more lanes the AVX-512
+// kernel, or the AVX2 kernel twice.
+void coefficient_wrench_batch(const CoefficientModel& model, WrenchBatch& batch, WrenchKernel kernel) {
+  const Kernels& have = kernels();
+  const int n = batch.n;
+  const bool avx2 = have.avx2 && kernel != WrenchKernel::Avx512;
+  const bool avx512 = have.avx512 && kernel != WrenchKernel::Avx2;
+  if (n <= 0 || n > WrenchBatch::kLanes || !(avx2 || avx512)) {
     for (bool& v : batch.vector_ok) v = false;
     return;
   }
-  detail::coefficient_wrench_kernel_avx512(model.kernel_constants(), batch);
-}
-#else
-bool wrench_batch_vectorized() { return false; }
-void coefficient_wrench_batch(const CoefficientModel&, WrenchBatch& batch) {
-  for (bool& v : batch.vector_ok) v = false;
-}
+  [[maybe_unused]] const WrenchKernelConstants& c = model.kernel_constants();
+  [[maybe_unused]] constexpr int kHalf = WrenchBatch::kLanes / 2;
+#if defined(AEROBULLET_HAVE_LIBMVEC_AVX2)
+  if (avx2 && (n <= kHalf || !avx512)) {
+    detail::coefficient_wrench_kernel_avx2(c, batch, 0, n < kHalf ? n : kHalf);
+    if (n > kHalf) detail::coefficient_wrench_kernel_avx2(c, batch, kHalf, n - kHalf);
+    return;
+  }
 #endif
+#if defined(AEROBULLET_HAVE_LIBMVEC_AVX512)
+  detail::coefficient_wrench_kernel_avx512(c, batch);
+#endif
+}
 
 }  // namespace aero

@@ -1,10 +1,10 @@
 #pragma once
 // The plain data of the lane-parallel wrench (aero/six_dof_wrench_batch.h)
-// and the entry of its AVX-512 kernel. The kernel's own translation unit
-// (six_dof_wrench_batch_avx512.cpp) is compiled with -mavx512f, so it must
-// not emit any inline function another file could link to (that copy would
-// hold AVX-512 instructions): this header includes nothing and declares only
-// plain structs.
+// and the entries of its kernels. Each kernel's translation unit
+// (six_dof_wrench_batch_avx512.cpp, six_dof_wrench_batch_avx2.cpp) is
+// compiled with its ISA's flags, so it must not emit any inline function
+// another file could link to (that copy would hold AVX-512 or AVX2
+// instructions): this header includes nothing and declares only plain structs.
 
 namespace aero {
 
@@ -42,10 +42,14 @@ struct WrenchKernelConstants {
 };
 
 namespace detail {
-/// The AVX-512 kernel: lanes [0, b.n) of b (1 <= n <= kLanes; the others
-/// computed on lane 0's inputs), outputs and vector_ok.
+/// The AVX-512 kernel: lanes [0, b.n) of b (1 <= n <= kLanes; the vector's
+/// other lanes computed on lane 0's inputs), their outputs and vector_ok.
 /// Call only where __builtin_cpu_supports("avx512f").
 void coefficient_wrench_kernel_avx512(const WrenchKernelConstants& c, WrenchBatch& b);
+/// The AVX2 kernel: lanes [lane0, lane0 + n) of b (lane0 0 or 4, 1 <= n <= 4;
+/// the vector's other lanes computed on lane lane0's inputs), their outputs
+/// and vector_ok. Call only where __builtin_cpu_supports("avx2").
+void coefficient_wrench_kernel_avx2(const WrenchKernelConstants& c, WrenchBatch& b, int lane0, int n);
 }  // namespace detail
 
 }  // namespace aero

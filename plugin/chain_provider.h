@@ -13,9 +13,9 @@
 // Batched: when the chain's model is an aero::CoefficientModel and the CPU
 // runs the lane-parallel kernel (aero::wrench_batch_vectorized()), the
 // provider's batch key is the model, so AeroWorld evaluates the wrenches of
-// all aircraft sharing that model eight at a time
-// (aero/six_dof_wrench_batch.h: the same equations, libmvec's atan, asin and
-// exp/log; equal to chain.wrench to ~1e-15 relative). A lane the kernel leaves
+// all aircraft sharing that model up to eight at a time
+// (aero/six_dof_wrench_batch.h: AVX-512 or AVX2 lanes, the same equations,
+// libmvec's atan, asin and exp/log; equal to chain.wrench to ~1e-15 relative). A lane the kernel leaves
 // (no airspeed, flying backwards, above the troposphere, a non-finite state)
 // is evaluated by chain.wrench, which gives the value or its exact error.
 #include "aero/coefficient_model.h"

@@ -2,7 +2,9 @@
 // (the independent reference: the same equations through libm, one aircraft
 // at a time). The header promises agreement to a few ulp of alpha, beta and
 // rho; a lane that does not depend on its neighbours or its position; and
-// every lane outside the kernel's domain left to the scalar path.
+// every lane outside the kernel's domain left to the scalar path. Each test
+// runs every kernel this CPU has (AVX-512, AVX2, and Best, which picks one
+// per batch); one that lacks a kernel skips it.
 #include "aero/six_dof_wrench_batch.h"
 
 #include <gtest/gtest.h>
@@ -10,6 +12,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "aero/aircraft_loader.h"
@@ -56,15 +59,31 @@ class WrenchBatchTest : public ::testing::Test {
   static void put(aero::WrenchBatch& b, int i, const Lane& l) {
     aero::set_lane(b, i, l.v_B, l.w_B, l.altitude_m, l.R_NB, l.u, aero::RigidBodyConstants(l.params));
   }
+  void unused_lanes_are_never_read(aero::WrenchKernel kernel, int n);
+  void a_lane_does_not_depend_on_its_position(aero::WrenchKernel kernel);
   aero::SixDofWrench scalar(const Lane& l) const {
     return aero::six_dof_wrench(l.v_B, l.w_B, l.altitude_m, l.R_NB, l.u, model, aero::RigidBodyConstants(l.params));
   }
 };
 
+const char* name(aero::WrenchKernel k) {
+  return k == aero::WrenchKernel::Avx2 ? "AVX2" : k == aero::WrenchKernel::Avx512 ? "AVX-512" : "Best";
+}
+
+// The kernels this CPU runs (empty without AVX2 and AVX-512F: the test skips).
+std::vector<aero::WrenchKernel> kernels() {
+  std::vector<aero::WrenchKernel> out;
+  for (aero::WrenchKernel k : {aero::WrenchKernel::Best, aero::WrenchKernel::Avx2, aero::WrenchKernel::Avx512})
+    if (aero::wrench_kernel_available(k)) out.push_back(k);
+  return out;
+}
+
 TEST_F(WrenchBatchTest, LanesAgreeWithTheScalarWrenchToAFewUlp) {
-  if (!aero::wrench_batch_vectorized()) GTEST_SKIP() << "no AVX-512F: every lane takes the scalar path";
+  if (kernels().empty()) GTEST_SKIP() << "no AVX2 or AVX-512F: every lane takes the scalar path";
   double worst = 0.0;
-  for (int trial = 0; trial < 200; ++trial) {
+  for (int trial = 0; trial < 600; ++trial) {
+    const aero::WrenchKernel kernel = kernels()[static_cast<size_t>(trial / 8) % kernels().size()];
+    SCOPED_TRACE(name(kernel));
     aero::WrenchBatch b;
     b.n = 1 + trial % aero::WrenchBatch::kLanes;
     std::vector<Lane> lanes;
@@ -72,7 +91,7 @@ TEST_F(WrenchBatchTest, LanesAgreeWithTheScalarWrenchToAFewUlp) {
       lanes.push_back(random_lane(trial + i));
       put(b, i, lanes.back());
     }
-    aero::coefficient_wrench_batch(model, b);
+    aero::coefficient_wrench_batch(model, b, kernel);
     for (int i = 0; i < b.n; ++i) {
       ASSERT_TRUE(b.vector_ok[i]) << "trial " << trial << " lane " << i;
       const aero::SixDofWrench w = scalar(lanes[static_cast<size_t>(i)]);
@@ -94,9 +113,17 @@ TEST_F(WrenchBatchTest, LanesAgreeWithTheScalarWrenchToAFewUlp) {
 // are never read (the kernel computes them on lane 0's inputs), so NaN there
 // changes no bit of lanes [0, n).
 TEST_F(WrenchBatchTest, UnusedLanesAreNeverRead) {
-  if (!aero::wrench_batch_vectorized()) GTEST_SKIP() << "no AVX-512F: every lane takes the scalar path";
+  if (kernels().empty()) GTEST_SKIP() << "no AVX2 or AVX-512F: every lane takes the scalar path";
+  for (aero::WrenchKernel kernel : kernels())
+    for (int n : {3, 6}) {  // AVX2: n = 6 in two calls, the second of lanes 4..5
+      SCOPED_TRACE(std::string(name(kernel)) + ", n = " + std::to_string(n));
+      unused_lanes_are_never_read(kernel, n);
+    }
+}
+
+void WrenchBatchTest::unused_lanes_are_never_read(aero::WrenchKernel kernel, int n) {
   aero::WrenchBatch clean, dirty;
-  clean.n = dirty.n = 3;
+  clean.n = dirty.n = n;
   const double nan = std::numeric_limits<double>::quiet_NaN();
   for (double* row : {dirty.v_B_m_s[0], dirty.v_B_m_s[1], dirty.v_B_m_s[2], dirty.w_B_rad_s[0], dirty.w_B_rad_s[1],
                       dirty.w_B_rad_s[2], dirty.altitude_m, dirty.R_NB_row2[0], dirty.R_NB_row2[1], dirty.R_NB_row2[2],
@@ -109,8 +136,8 @@ TEST_F(WrenchBatchTest, UnusedLanesAreNeverRead) {
     put(clean, i, l);
     put(dirty, i, l);
   }
-  aero::coefficient_wrench_batch(model, clean);
-  aero::coefficient_wrench_batch(model, dirty);
+  aero::coefficient_wrench_batch(model, clean, kernel);
+  aero::coefficient_wrench_batch(model, dirty, kernel);
   for (int i = 0; i < clean.n; ++i) {
     ASSERT_TRUE(clean.vector_ok[i]);
     EXPECT_TRUE(dirty.vector_ok[i]) << "lane " << i;
@@ -122,14 +149,21 @@ TEST_F(WrenchBatchTest, UnusedLanesAreNeverRead) {
 }
 
 TEST_F(WrenchBatchTest, ALaneDoesNotDependOnItsPositionOrItsNeighbours) {
-  if (!aero::wrench_batch_vectorized()) GTEST_SKIP() << "no AVX-512F: every lane takes the scalar path";
+  if (kernels().empty()) GTEST_SKIP() << "no AVX2 or AVX-512F: every lane takes the scalar path";
+  for (aero::WrenchKernel kernel : kernels()) {
+    SCOPED_TRACE(name(kernel));
+    a_lane_does_not_depend_on_its_position(kernel);
+  }
+}
+
+void WrenchBatchTest::a_lane_does_not_depend_on_its_position(aero::WrenchKernel kernel) {
   const Lane probe = random_lane(1);
   double F0[3] = {}, M0[3] = {};
   for (int pos = 0; pos < aero::WrenchBatch::kLanes; ++pos) {
     aero::WrenchBatch b;
     b.n = aero::WrenchBatch::kLanes;
     for (int i = 0; i < b.n; ++i) put(b, i, i == pos ? probe : random_lane(i));
-    aero::coefficient_wrench_batch(model, b);
+    aero::coefficient_wrench_batch(model, b, kernel);
     ASSERT_TRUE(b.vector_ok[pos]);
     for (int j = 0; j < 3; ++j) {
       if (pos == 0) {
@@ -142,6 +176,7 @@ TEST_F(WrenchBatchTest, ALaneDoesNotDependOnItsPositionOrItsNeighbours) {
   }
 }
 
+// Every kernel, available or not: one the CPU lacks leaves every lane to the scalar path.
 TEST_F(WrenchBatchTest, LanesOutsideTheKernelsDomainAreLeftToTheScalarPath) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   std::vector<Lane> lanes(8, random_lane(2));
@@ -151,14 +186,17 @@ TEST_F(WrenchBatchTest, LanesOutsideTheKernelsDomainAreLeftToTheScalarPath) {
   lanes[4].altitude_m = -6000.0;               // below the standard's tables: the scalar path throws
   lanes[5].altitude_m = nan;
   lanes[6].w_B.y() = std::numeric_limits<double>::infinity();
-  aero::WrenchBatch b;
-  b.n = 8;
-  for (int i = 0; i < 8; ++i) put(b, i, lanes[static_cast<size_t>(i)]);
-  aero::coefficient_wrench_batch(model, b);
-  const bool vec = aero::wrench_batch_vectorized();
-  EXPECT_EQ(b.vector_ok[0], vec);
-  EXPECT_EQ(b.vector_ok[7], vec);
-  for (int i = 1; i <= 6; ++i) EXPECT_FALSE(b.vector_ok[i]) << "lane " << i;
+  for (aero::WrenchKernel kernel : {aero::WrenchKernel::Best, aero::WrenchKernel::Avx2, aero::WrenchKernel::Avx512}) {
+    SCOPED_TRACE(name(kernel));
+    aero::WrenchBatch b;
+    b.n = 8;
+    for (int i = 0; i < 8; ++i) put(b, i, lanes[static_cast<size_t>(i)]);
+    aero::coefficient_wrench_batch(model, b, kernel);
+    const bool vec = aero::wrench_kernel_available(kernel);
+    EXPECT_EQ(b.vector_ok[0], vec);
+    EXPECT_EQ(b.vector_ok[7], vec);
+    for (int i = 1; i <= 6; ++i) EXPECT_FALSE(b.vector_ok[i]) << "lane " << i;
+  }
   // The flagged lanes, where they have a value, get it from the scalar path.
   EXPECT_TRUE(scalar(lanes[2]).F_B_N.allFinite());
   EXPECT_TRUE(scalar(lanes[3]).F_B_N.allFinite());
@@ -172,20 +210,68 @@ TEST_F(WrenchBatchTest, ANonPhysicalRateTermIsLeftToTheScalarPathWhichNamesIt) {
   bad.coefficients->CLadot = -1e6;
   const aero::CoefficientModel bad_model(bad);
   const Lane l = random_lane(4);
-  aero::WrenchBatch b;
-  b.n = 1;
-  put(b, 0, l);
-  aero::coefficient_wrench_batch(bad_model, b);
-  EXPECT_FALSE(b.vector_ok[0]);
+  for (aero::WrenchKernel kernel : {aero::WrenchKernel::Best, aero::WrenchKernel::Avx2, aero::WrenchKernel::Avx512}) {
+    aero::WrenchBatch b;
+    b.n = 1;
+    put(b, 0, l);
+    aero::coefficient_wrench_batch(bad_model, b, kernel);
+    EXPECT_FALSE(b.vector_ok[0]) << name(kernel);
+  }
   EXPECT_THROW(aero::six_dof_wrench(l.v_B, l.w_B, l.altitude_m, l.R_NB, l.u, bad_model,
                                     aero::RigidBodyConstants(l.params)),
                std::domain_error);
 }
 
+// The dispatch the header documents: Best gives, bit for bit, the AVX2
+// kernel's lanes for a batch of up to four, and the AVX-512 kernel's above
+// (the AVX2 kernel's, in two calls, on a CPU without AVX-512F). The two
+// kernels' libmvec functions differ in the last bit for ~1 % of these lanes
+// (glibc 2.36), so the test also checks that Best differs from the kernel it must
+// not take somewhere (else it could not tell them apart).
+TEST_F(WrenchBatchTest, BestTakesTheAvx2KernelUpToFourLanesAndTheAvx512KernelAbove) {
+  if (!aero::wrench_kernel_available(aero::WrenchKernel::Avx2)) GTEST_SKIP() << "no AVX2";
+  const bool avx512 = aero::wrench_kernel_available(aero::WrenchKernel::Avx512);
+  int differs_from_other[2] = {0, 0};  // n <= 4, n > 4
+  for (int trial = 0; trial < 1600; ++trial) {
+    const int n = 1 + trial % aero::WrenchBatch::kLanes;
+    const bool small = n <= 4;
+    const aero::WrenchKernel expected = small || !avx512 ? aero::WrenchKernel::Avx2 : aero::WrenchKernel::Avx512;
+    const aero::WrenchKernel other = small ? aero::WrenchKernel::Avx512 : aero::WrenchKernel::Avx2;
+    aero::WrenchBatch best, forced, wrong;
+    best.n = forced.n = wrong.n = n;
+    for (int i = 0; i < n; ++i) {
+      const Lane l = random_lane(trial + i);
+      put(best, i, l);
+      put(forced, i, l);
+      put(wrong, i, l);
+    }
+    aero::coefficient_wrench_batch(model, best);
+    aero::coefficient_wrench_batch(model, forced, expected);
+    aero::coefficient_wrench_batch(model, wrong, other);
+    for (int i = 0; i < n; ++i) {
+      ASSERT_TRUE(best.vector_ok[i]) << "n = " << n << " lane " << i;
+      for (int j = 0; j < 3; ++j) {
+        EXPECT_EQ(best.F_B_N[j][i], forced.F_B_N[j][i]) << "n = " << n << ", " << name(expected) << " lane " << i;
+        EXPECT_EQ(best.M_B_N_m[j][i], forced.M_B_N_m[j][i]) << "n = " << n << ", " << name(expected) << " lane " << i;
+        if (wrong.vector_ok[i]) {
+          differs_from_other[small ? 0 : 1] +=
+              (best.F_B_N[j][i] != wrong.F_B_N[j][i]) + (best.M_B_N_m[j][i] != wrong.M_B_N_m[j][i]);
+        }
+      }
+    }
+  }
+  EXPECT_GT(differs_from_other[0], 0) << "the kernels agree bit for bit here: the test cannot see the dispatch";
+  if (avx512) EXPECT_GT(differs_from_other[1], 0) << "the kernels agree bit for bit here: the test cannot see it";
+  RecordProperty("lane_outputs_differing_from_the_other_kernel",
+                 std::to_string(differs_from_other[0]) + " / " + std::to_string(differs_from_other[1]));
+}
+
 TEST_F(WrenchBatchTest, AnEmptyBatchMarksNothingValid) {
-  aero::WrenchBatch b;
-  aero::coefficient_wrench_batch(model, b);
-  for (bool ok : b.vector_ok) EXPECT_FALSE(ok);
+  for (aero::WrenchKernel kernel : {aero::WrenchKernel::Best, aero::WrenchKernel::Avx2, aero::WrenchKernel::Avx512}) {
+    aero::WrenchBatch b;
+    aero::coefficient_wrench_batch(model, b, kernel);
+    for (bool ok : b.vector_ok) EXPECT_FALSE(ok) << name(kernel);
+  }
 }
 
 }  // namespace

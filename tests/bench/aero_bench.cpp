@@ -60,26 +60,37 @@ void BM_SixDofWrenchScalarX8(benchmark::State& st) {
 }
 BENCHMARK(BM_SixDofWrenchScalarX8);
 
-void BM_SixDofWrenchBatch8(benchmark::State& st) {
-  const Setup& s = setup();
-  if (!aero::wrench_batch_vectorized()) {
-    st.SkipWithError("no AVX-512F on this CPU: the batch takes the scalar path");
+// One batch of n lanes (the argument) through aero::coefficient_wrench_batch
+// (the AVX2 kernel up to four lanes, the AVX-512 one above, where the CPU
+// runs them), and each kernel alone (BM_WrenchKernelAvx2 / Avx512, skipped
+// where the CPU lacks it). Counter per_aircraft = time / n.
+void run_batch(benchmark::State& st, aero::WrenchKernel kernel) {
+  if (!aero::wrench_kernel_available(kernel)) {
+    st.SkipWithError("this CPU (or build) lacks the kernel: the batch takes the scalar path");
     return;
   }
+  const Setup& s = setup();
   const aero::RigidBodyState& x = s.trim.point.state;
   const Eigen::Matrix3d R_NB = x.q_NB.toRotationMatrix();
   aero::WrenchBatch b;
-  b.n = aero::WrenchBatch::kLanes;
+  b.n = static_cast<int>(st.range(0));
   for (int i = 0; i < b.n; ++i) aero::set_lane(b, i, x.v_B_m_s, x.w_B_rad_s, x.altitude_m(), R_NB, s.trim.controls, s.k);
   for (auto _ : st) {
     for (int i = 0; i < b.n; ++i) b.w_B_rad_s[0][i] += 1e-12;
-    aero::coefficient_wrench_batch(s.model, b);
+    aero::coefficient_wrench_batch(s.model, b, kernel);
     benchmark::DoNotOptimize(b.F_B_N[0][0]);
   }
-  st.counters["per_aircraft"] = benchmark::Counter(8.0 * static_cast<double>(st.iterations()),
+  if (!b.vector_ok[0]) st.SkipWithError("the kernel left lane 0 to the scalar path");
+  st.counters["per_aircraft"] = benchmark::Counter(static_cast<double>(b.n) * static_cast<double>(st.iterations()),
                                                    benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
-BENCHMARK(BM_SixDofWrenchBatch8);
+
+void BM_SixDofWrenchBatch(benchmark::State& st) { run_batch(st, aero::WrenchKernel::Best); }
+BENCHMARK(BM_SixDofWrenchBatch)->Arg(1)->Arg(2)->Arg(4)->Arg(8);
+void BM_WrenchKernelAvx2(benchmark::State& st) { run_batch(st, aero::WrenchKernel::Avx2); }
+BENCHMARK(BM_WrenchKernelAvx2)->Arg(1)->Arg(4)->Arg(8);
+void BM_WrenchKernelAvx512(benchmark::State& st) { run_batch(st, aero::WrenchKernel::Avx512); }
+BENCHMARK(BM_WrenchKernelAvx512)->Arg(1)->Arg(4)->Arg(8);
 
 void BM_SixDofDerivative(benchmark::State& st) {
   const Setup& s = setup();

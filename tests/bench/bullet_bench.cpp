@@ -30,8 +30,8 @@
 //                                every actuator moving), as the bullet
 //                                engine runs it: the full per-substep actuator +
 //                                air data + aero path, the wrenches of the fleet
-//                                evaluated eight at a time where the CPU has
-//                                AVX-512 (aero/six_dof_wrench_batch.h).
+//                                evaluated up to eight at a time where the CPU
+//                                has AVX-512 or AVX2 (aero/six_dof_wrench_batch.h).
 //   BM_BulletPluginHeldDeflections/N: the same chains' wrenches (batched as
 //                                above) at the deflections they hold, without
 //                                the per-substep command and actuator step:

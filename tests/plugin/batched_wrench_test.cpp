@@ -274,7 +274,7 @@ TEST(BatchedWrench, ChainProvidersShareABatchKeyPerCoefficientModel) {
 }
 
 TEST(BatchedWrench, AFleetFliesTheSameBatchedAsOneByOne) {
-  if (!aero::wrench_batch_vectorized()) GTEST_SKIP() << "no AVX-512F: ChainProvider never batches";
+  if (!aero::wrench_batch_vectorized()) GTEST_SKIP() << "no AVX2 or AVX-512F: ChainProvider never batches";
   // 19 aircraft: type A 13 (a full batch of 8 and one of 5), type B 6 (one of 6).
   const long steps = 480;  // 2 s: the doublet and its response
   const FleetRun ref = fly(19, false, steps), run = fly(19, true, steps);
