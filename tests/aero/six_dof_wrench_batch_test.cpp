@@ -114,11 +114,12 @@ TEST_F(WrenchBatchTest, LanesAgreeWithTheScalarWrenchToAFewUlp) {
 // changes no bit of lanes [0, n).
 TEST_F(WrenchBatchTest, UnusedLanesAreNeverRead) {
   if (kernels().empty()) GTEST_SKIP() << "no AVX2 or AVX-512F: every lane takes the scalar path";
-  for (aero::WrenchKernel kernel : kernels())
+  for (aero::WrenchKernel kernel : kernels()) {
     for (int n : {3, 6}) {  // AVX2: n = 6 in two calls, the second of lanes 4..5
       SCOPED_TRACE(std::string(name(kernel)) + ", n = " + std::to_string(n));
       unused_lanes_are_never_read(kernel, n);
     }
+  }
 }
 
 void WrenchBatchTest::unused_lanes_are_never_read(aero::WrenchKernel kernel, int n) {
@@ -260,8 +261,10 @@ TEST_F(WrenchBatchTest, BestTakesTheAvx2KernelUpToFourLanesAndTheAvx512KernelAbo
       }
     }
   }
-  EXPECT_GT(differs_from_other[0], 0) << "the kernels agree bit for bit here: the test cannot see the dispatch";
-  if (avx512) EXPECT_GT(differs_from_other[1], 0) << "the kernels agree bit for bit here: the test cannot see it";
+  if (avx512) {  // without AVX-512F there is no other kernel to tell apart: Best is AVX2 throughout
+    EXPECT_GT(differs_from_other[0], 0) << "the kernels agree bit for bit here: the test cannot see the dispatch";
+    EXPECT_GT(differs_from_other[1], 0) << "the kernels agree bit for bit here: the test cannot see the dispatch";
+  }
   RecordProperty("lane_outputs_differing_from_the_other_kernel",
                  std::to_string(differs_from_other[0]) + " / " + std::to_string(differs_from_other[1]));
 }
