@@ -42,11 +42,11 @@ void coefficient_wrench_lanes(const WrenchKernelConstants& c, WrenchBatch& b, in
   const unsigned active = (1U << n) - 1U;
   const auto ld = [active, lane0](const double* row) { return Ops::load(row + lane0, active, row[lane0]); };
   const auto k = [](double x) { return Ops::k(x); };
-  const V vx = ld(b.v_B_m_s[0]), vy = ld(b.v_B_m_s[1]), vz = ld(b.v_B_m_s[2]);
-  const V p = ld(b.w_B_rad_s[0]), q = ld(b.w_B_rad_s[1]), r = ld(b.w_B_rad_s[2]);
-  const V wbx = ld(b.wind_B_m_s[0]), wby = ld(b.wind_B_m_s[1]), wbz = ld(b.wind_B_m_s[2]);
-  const V de = ld(b.controls[0]), da = ld(b.controls[1]), dr = ld(b.controls[2]), T = ld(b.controls[3]);
-  const V inv_m = ld(b.inv_mass_kg), g = ld(b.g_m_s2), Z_m = ld(b.altitude_m);
+  // Each input is loaded where it is first used: every vector register is
+  // caller-saved, so a value loaded before a libmvec call is spilled to the
+  // stack around it (the compiler may not move a load across an external
+  // call); the calls come first, with only the values they need.
+  const V Z_m = ld(b.altitude_m);
 
   // isa1976_density_kg_m3 in layer 0 (-5000 m <= Z, H < H_top). First: its
   // log -> exp chain is the kernel's longest, and libmvec's calls run in
@@ -65,6 +65,8 @@ void coefficient_wrench_lanes(const WrenchKernelConstants& c, WrenchBatch& b, in
   const V rho = p_Pa / (k(c.R_air_J_kg_K) * T_M);
 
   // fill_aero_inputs: v_rel = v - wind_B - gust, V, alpha = atan(w/u) (u > 0), beta.
+  const V vx = ld(b.v_B_m_s[0]), vy = ld(b.v_B_m_s[1]), vz = ld(b.v_B_m_s[2]);
+  const V wbx = ld(b.wind_B_m_s[0]), wby = ld(b.wind_B_m_s[1]), wbz = ld(b.wind_B_m_s[2]);
   const V ur = vx - wbx - ld(b.gust_B_m_s[0]);
   const V vr = vy - wby - ld(b.gust_B_m_s[1]);
   const V wr = vz - wbz - ld(b.gust_B_m_s[2]);
@@ -74,6 +76,9 @@ void coefficient_wrench_lanes(const WrenchKernelConstants& c, WrenchBatch& b, in
   const V bt = Ops::asin(Ops::min(Ops::max(vr / V_air, k(-1.0)), k(1.0)));
 
   // CoefficientModel::evaluate.
+  const V p = ld(b.w_B_rad_s[0]), q = ld(b.w_B_rad_s[1]), r = ld(b.w_B_rad_s[2]);
+  const V de = ld(b.controls[0]), da = ld(b.controls[1]), dr = ld(b.controls[2]), T = ld(b.controls[3]);
+  const V inv_m = ld(b.inv_mass_kg), g = ld(b.g_m_s2);
   const V qbarS = k(0.5) * rho * V_air * V_air * k(c.S_m2);
   const V half_inv_V = k(0.5) / V_air;
   const V k_lon = k(c.cbar_m) * half_inv_V, k_lat = k(c.b_m) * half_inv_V;
