@@ -39,6 +39,7 @@ namespace aero::detail {
 template <class Ops>
 void coefficient_wrench_lanes(const WrenchKernelConstants& c, WrenchBatch& b, int lane0, int n) {
   using V = typename Ops::V;
+  static_assert(WrenchBatch::kLanes % Ops::kWidth == 0, "a batch's rows hold whole vectors");
   const unsigned active = (1U << n) - 1U;
   const auto ld = [active, lane0](const double* row) { return Ops::load(row + lane0, active, row[lane0]); };
   const auto k = [](double x) { return Ops::k(x); };

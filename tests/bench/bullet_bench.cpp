@@ -379,6 +379,31 @@ BENCHMARK(BM_AeroWorldAddAircraftAndFirstTick)->Arg(1000)->Arg(10000)->Unit(benc
   return true;
 }();
 
+// The command + actuator part of BM_BulletWithPlugin alone: N chains (the
+// argument) each starting a substep the way ChainProvider does for an
+// open-loop chain (begin_step at Bullet's R_NB), in aircraft order, one
+// substep per iteration. Counter per_chain = time / N. (The difference
+// BM_BulletWithPlugin - BM_BulletPluginHeldDeflections is larger: it also
+// holds Bullet's sine for rotating bodies, see HeldDeflections.)
+void BM_ChainBeginStepOpenLoop(benchmark::State& st) {
+  const Navion& nav = navion();
+  const int n = static_cast<int>(st.range(0));
+  std::vector<std::unique_ptr<control::AircraftChain>> chains;
+  for (int i = 0; i < n; ++i) chains.push_back(std::make_unique<control::AircraftChain>(nav.make_chain()));
+  const aero::RigidBodyState& x = nav.trim.point.state;
+  const Eigen::Matrix3d R_NB = x.q_NB.toRotationMatrix();
+  long k = 0;
+  for (auto _ : st) {
+    const double t = static_cast<double>(k) * kDt;
+    for (auto& c : chains) c->begin_step(t, kDt, R_NB, x.v_B_m_s, x.altitude_m());
+    benchmark::DoNotOptimize(chains.front()->deflections());
+    if (++k == kResetTicks) k = 0;
+  }
+  st.counters["per_chain"] = benchmark::Counter(static_cast<double>(n) * static_cast<double>(st.iterations()),
+                                                benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_ChainBeginStepOpenLoop)->Arg(10)->MinTime(kMinTime_s);
+
 // ---- native engine ------------------------------------------------------------
 
 // One step of control::run_native with the RK4 integrator at 240 Hz, without
