@@ -63,10 +63,10 @@ bool wrench_kernel_available(WrenchKernel kernel) {
 
 bool wrench_batch_vectorized() { return wrench_kernel_available(WrenchKernel::Best); }
 
-// Best: up to four lanes the AVX2 kernel where the CPU runs it (on this
-// project's AVX-512 machine it takes about half the eight-lane kernel's time,
-// tests/bench/aero_bench.cpp BM_SixDofWrenchBatch); more lanes the AVX-512
-// kernel, or the AVX2 kernel twice.
+// Best: up to four lanes the AVX2 kernel where the CPU runs it (as fast as
+// the AVX-512 kernel on this project's machine, tests/bench/aero_bench.cpp
+// BM_WrenchKernel*, and no 512-bit instructions where they buy nothing);
+// more lanes the AVX-512 kernel, or the AVX2 kernel twice.
 void coefficient_wrench_batch(const CoefficientModel& model, WrenchBatch& batch, WrenchKernel kernel) {
   const Kernels& have = kernels();
   const int n = batch.n;

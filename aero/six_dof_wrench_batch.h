@@ -6,10 +6,11 @@
 // aircraft. Two kernels (aero/wrench_kernel_body.h, one source): AVX-512,
 // eight lanes per call, and AVX2, four. WrenchKernel::Best (the default) takes
 // AVX2 for a batch of up to four lanes and AVX-512 above (on this project's
-// machine, BM_SixDofWrenchBatch / BM_WrenchKernel*: one call costs about the
-// same ~62..70 ns either way, its instructions, not its width, set the time,
-// so the narrower kernel wins a little where it suffices), and AVX2 twice for
-// more than four on a CPU without AVX-512F (most desktop and laptop CPUs).
+// machine, BM_SixDofWrenchBatch / BM_WrenchKernel*: one call costs the same
+// ~63 ns either way, its retired instructions, not its width, set the time;
+// AVX2 where 512 bits buy nothing spares Intel CPUs their AVX-512 clock
+// drop), and AVX2 twice for more than four on a CPU without AVX-512F (most
+// desktop and laptop CPUs).
 //
 // The lanes differ from the scalar six_dof_wrench only where the scalar path
 // calls libm: atan(w/u), asin(v/V) and the troposphere's power (T_b/T)^k

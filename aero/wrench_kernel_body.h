@@ -52,16 +52,17 @@ void coefficient_wrench_lanes(const WrenchKernelConstants& c, WrenchBatch& b, in
   // isa1976_density_kg_m3 in layer 0 (-5000 m <= Z, H < H_top). First: its
   // log -> exp chain is the kernel's longest, and libmvec's calls run in
   // program order, so atan and asin (below) fill its latency (AVX-512, per
-  // batch of eight 72.5 -> 68.7 ns, BM_SixDofWrenchBatch8).
+  // batch of eight 72.5 -> 68.7 ns, BM_SixDofWrenchBatch/8).
   const V H = k(c.r0_m) * Z_m / (k(c.r0_m) + Z_m);
   unsigned ok = Ops::ge(Z_m, k(c.min_altitude_m)) & Ops::lt(H, k(c.H_top_m));
   const V T_M = k(c.T_M_b_K) + k(c.L_K_m) * H;
-  // (T_b / T)^k as exp(k log(T_b / T)): the AVX-512 kernel 8 % faster than
-  // with libmvec's pow (BM_SixDofWrenchBatch8, 81.7 -> 75.5 ns per batch). In
-  // the layer (-5 km..11 km) T_b / T lies in 0.9..1.33, |log| < 0.29, so log's
-  // 4 ulp make an absolute error of the exponent below k 0.29 4 2^-52 =
-  // 1.4e-15 (k = 5.256), and with exp's own 4 ulp the power is within
-  // ~2.5e-15 relative of std::pow (the test's bound is 1e-13).
+  // (T_b / T)^k as exp(k log(T_b / T)), as the scalar atmosphere computes it
+  // with libm: the AVX-512 kernel 8 % faster than with libmvec's pow (81.7 ->
+  // 75.5 ns per batch of eight). In the layer (-5 km..11 km) T_b / T lies in
+  // 0.9..1.33, |log| < 0.29, so log's 4 ulp make an absolute error of the
+  // exponent below k 0.29 4 2^-52 = 1.4e-15 (|k| = 5.256), and with exp's own
+  // 4 ulp the power is within ~2.5e-15 relative of libm's (the test's bound
+  // is 1e-13).
   const V p_Pa = k(c.p_b_Pa) * Ops::exp(k(c.k) * Ops::log(k(c.T_M_b_K) / T_M));
   const V rho = p_Pa / (k(c.R_air_J_kg_K) * T_M);
 
