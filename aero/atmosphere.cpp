@@ -104,10 +104,11 @@ inline void molecular_temperature_and_pressure(double H, double& T_M, double& p)
 
   const double dH = H - l.H_b_m;
   T_M = l.T_M_b_K + l.L_K_m * dH;                                                      // (23)
-  // (33a)'s power as exp(k log(T_b / T_M)): log's rounding scaled by
-  // k |log(T_b / T_M)| <= 2.9 (over the five gradient layers) plus exp's own,
-  // within 2.6 ulp of std::pow (10^7 random altitudes; layer 0 tested against
-  // std::pow), and the 6-DOF scalar wrench 20 % faster (51.7 -> 41.5 ns,
+  // (33a)'s power as exp(k log(T_b / T_M)): the roundings of log and of the
+  // product by k, scaled by k |log(T_b / T_M)| <= 2.9 (over the five gradient
+  // layers), plus exp's own: bound ~4 eps relative to std::pow, measured
+  // <= 3.2 eps (2 10^7 random altitudes; layer 0 tested against std::pow);
+  // and the 6-DOF scalar wrench 20 % faster (51.7 -> 41.5 ns,
   // tests/bench/aero_bench.cpp BM_SixDofWrenchScalarX8).
   p = l.L_K_m != 0.0 ? l.p_b_Pa * std::exp(l.k * std::log(l.T_M_b_K / T_M))           // (33a)
                      : l.p_b_Pa * std::exp(-l.k * dH);                                  // (33b)

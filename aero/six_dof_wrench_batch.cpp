@@ -63,10 +63,11 @@ bool wrench_kernel_available(WrenchKernel kernel) {
 
 bool wrench_batch_vectorized() { return wrench_kernel_available(WrenchKernel::Best); }
 
-// Best: up to four lanes the AVX2 kernel where the CPU runs it (as fast as
-// the AVX-512 kernel on this project's machine, tests/bench/aero_bench.cpp
-// BM_WrenchKernel*, and no 512-bit instructions where they buy nothing);
-// more lanes the AVX-512 kernel, or the AVX2 kernel twice.
+// Best: the AVX-512 kernel where the CPU runs it, else the AVX2 kernel (twice
+// for more than four lanes). Chosen by the CPU alone, never by the batch's
+// size: the two kernels' libmvec functions differ in the last bit for ~1 % of
+// lanes, so a choice by size would make an aircraft's wrench depend on how
+// many others share its batch.
 void coefficient_wrench_batch(const CoefficientModel& model, WrenchBatch& batch, WrenchKernel kernel) {
   const Kernels& have = kernels();
   const int n = batch.n;
@@ -79,7 +80,7 @@ void coefficient_wrench_batch(const CoefficientModel& model, WrenchBatch& batch,
   [[maybe_unused]] const WrenchKernelConstants& c = model.kernel_constants();
   [[maybe_unused]] constexpr int kHalf = WrenchBatch::kLanes / 2;
 #if defined(AEROBULLET_HAVE_LIBMVEC_AVX2)
-  if (avx2 && (n <= kHalf || !avx512)) {
+  if (avx2 && !avx512) {
     detail::coefficient_wrench_kernel_avx2(c, batch, 0, n < kHalf ? n : kHalf);
     if (n > kHalf) detail::coefficient_wrench_kernel_avx2(c, batch, kHalf, n - kHalf);
     return;

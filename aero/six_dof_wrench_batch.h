@@ -5,12 +5,11 @@
 // model, implicit alpha_dot term), written once per lane instead of once per
 // aircraft. Two kernels (aero/wrench_kernel_body.h, one source): AVX-512,
 // eight lanes per call, and AVX2, four. WrenchKernel::Best (the default) takes
-// AVX2 for a batch of up to four lanes and AVX-512 above (on this project's
-// machine, BM_SixDofWrenchBatch / BM_WrenchKernel*: one call costs the same
-// ~63 ns either way, its retired instructions, not its width, set the time;
-// AVX2 where 512 bits buy nothing spares Intel CPUs their AVX-512 clock
-// drop), and AVX2 twice for more than four on a CPU without AVX-512F (most
-// desktop and laptop CPUs).
+// AVX-512 where the CPU has it and AVX2 (twice for more than four lanes)
+// elsewhere, as most desktop and laptop CPUs lack AVX-512F; by the CPU alone,
+// so a lane's result never depends on the batch's size. (On this project's
+// machine one call costs the same ~63 ns at either width, its retired
+// instructions set the time: BM_SixDofWrenchBatch / BM_WrenchKernel*.)
 //
 // The lanes differ from the scalar six_dof_wrench only where the scalar path
 // calls libm: atan(w/u), asin(v/V) and the troposphere's power (T_b/T)^k
@@ -44,10 +43,9 @@ namespace aero {
 void set_lane(WrenchBatch& b, int i, const Eigen::Vector3d& v_B, const Eigen::Vector3d& w_B, double altitude,
               const Eigen::Matrix3d& R_NB, const Controls& u, const RigidBodyConstants& k);
 
-/// The vector kernels: Best picks per batch (AVX2 up to four lanes, AVX-512
-/// above, AVX2 twice without AVX-512); Avx2 / Avx512 force one (for tests and
-/// benchmarks: a batch given to a kernel the CPU or the build lacks has every
-/// lane left to the scalar path).
+/// The vector kernels: Best picks by the CPU (AVX-512, else AVX2); Avx2 /
+/// Avx512 force one (for tests and benchmarks: a batch given to a kernel the
+/// CPU or the build lacks has every lane left to the scalar path).
 enum class WrenchKernel { Best, Avx2, Avx512 };
 
 /// True when this build has the kernel and this CPU runs it (Best: either).
@@ -56,8 +54,8 @@ bool wrench_kernel_available(WrenchKernel kernel);
 bool wrench_batch_vectorized();
 
 /// Evaluates lanes [0, batch.n) of `model`: F_B_N, M_B_N_m and vector_ok (see
-/// the header comment). Lanes >= n are computed on a copy of lane 0 and
-/// ignored. Never throws.
+/// the header comment). The outputs and vector_ok of lanes >= n are
+/// unspecified (the kernels compute them on copies of used lanes). Never throws.
 void coefficient_wrench_batch(const CoefficientModel& model, WrenchBatch& batch,
                               WrenchKernel kernel = WrenchKernel::Best);
 

@@ -25,6 +25,7 @@ namespace aero::detail {
 // -ffp-contract=off: the lanes do the scalar path's roundings (the scalar
 // path is built for baseline x86-64, without FMA).
 #if defined(__clang__)
+#pragma float_control(push)
 #pragma clang fp contract(off)
 #elif defined(__GNUC__)
 #pragma GCC push_options
@@ -124,7 +125,9 @@ void coefficient_wrench_lanes(const WrenchKernelConstants& c, WrenchBatch& b, in
   for (int i = 0; i < n; ++i) b.vector_ok[lane0 + i] = ((ok >> i) & 1U) != 0;
 }
 
-#if defined(__GNUC__) && !defined(__clang__)
+#if defined(__clang__)
+#pragma float_control(pop)
+#elif defined(__GNUC__)
 #pragma GCC pop_options
 #endif
 

@@ -129,9 +129,9 @@ void AeroWorld::fail_threw(size_t rank, const std::exception* e) {
 // Evaluates a full or last batch and applies its wrenches, lane by lane in
 // aircraft order, up to the first failure (lanes are in aircraft order).
 // A batch of one aircraft is left to the scalar path (every lane marked):
-// one kernel call, even of the four-lane AVX2 kernel, costs more than one
-// scalar evaluation (tests/bench/aero_bench.cpp: BM_SixDofWrenchBatch/1 62 ns,
-// BM_SixDofWrenchScalarX8 50 ns per aircraft).
+// one kernel call, of either width, costs more than one scalar evaluation
+// (tests/bench/aero_bench.cpp: BM_SixDofWrenchBatch/1 63 ns,
+// BM_SixDofWrenchScalarX8 42 ns per aircraft).
 void AeroWorld::finish_batch(PendingBatch& p) {
   const int n = p.batch.n;
   if (n == 0 || !still_counts(p.slots[0].rank)) {

@@ -258,8 +258,9 @@ TEST(Atmosphere, ContinuousAcrossLayerBoundaries) {
 // Eq. (33a) is evaluated as p_b exp(k log(T_b / T_M)) (20 % off the scalar
 // wrench's time against std::pow). Truth: the same layer-0 power through
 // std::pow (correctly rounded to < 1 ulp), from the standard's constants
-// restated above and the base pressure of Table 4; allowed: 8 ulp (the
-// exp / log route's bound is k |log(T_b / T_M)| 2^-53 + 1 ulp, ~2 ulp here).
+// restated above and the base pressure of Table 4; allowed: 4 eps relative
+// (eps = 2^-52; the exp / log route's bound is about k |log(T_b / T_M)|
+// (eps/2 + eps/2) + eps/2 for log, the product by k and exp, ~2 eps here).
 TEST(Atmosphere, TroposphericPressureAgreesWithStdPowToAFewUlp) {
   const double L = -6.5e-3, T_b = 288.15, p_b = 101325.0, k = kG0 * kM0 / (kRStar * L);  // eq. (33a)
   double worst = 0.0;
@@ -268,8 +269,8 @@ TEST(Atmosphere, TroposphericPressureAgreesWithStdPowToAFewUlp) {
     const double p = p_b * std::pow(T_b / T_M, k);
     worst = std::max(worst, std::abs(aero::isa1976(Z).p_Pa - p) / p);
   }
-  EXPECT_LE(worst, 8.0 * std::numeric_limits<double>::epsilon() / 2.0);
-  RecordProperty("worst_difference_ulp", std::to_string(worst / std::numeric_limits<double>::epsilon()));
+  EXPECT_LE(worst, 4.0 * std::numeric_limits<double>::epsilon());
+  RecordProperty("worst_difference_eps", std::to_string(worst / std::numeric_limits<double>::epsilon()));
 }
 
 void expect_out_of_range(double Z, const std::string& altitude_text) {

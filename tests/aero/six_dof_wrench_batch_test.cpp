@@ -110,8 +110,8 @@ TEST_F(WrenchBatchTest, LanesAgreeWithTheScalarWrenchToAFewUlp) {
 }
 
 // Truth: the same lanes in a batch whose unused lanes are zero. Lanes >= n
-// are never read (the kernel computes them on lane 0's inputs), so NaN there
-// changes no bit of lanes [0, n).
+// never affect the others (the kernels compute them on copies of a used
+// lane's inputs), so NaN there changes no bit of lanes [0, n).
 TEST_F(WrenchBatchTest, UnusedLanesAreNeverRead) {
   if (kernels().empty()) GTEST_SKIP() << "no AVX2 or AVX-512F: every lane takes the scalar path";
   for (aero::WrenchKernel kernel : kernels()) {
@@ -223,50 +223,68 @@ TEST_F(WrenchBatchTest, ANonPhysicalRateTermIsLeftToTheScalarPathWhichNamesIt) {
                std::domain_error);
 }
 
-// The dispatch the header documents: Best gives, bit for bit, the AVX2
-// kernel's lanes for a batch of up to four, and the AVX-512 kernel's above
-// (the AVX2 kernel's, in two calls, on a CPU without AVX-512F). The two
-// kernels' libmvec functions differ in the last bit for ~1 % of these lanes
-// (glibc 2.36), so the test also checks that Best differs from the kernel it must
-// not take somewhere (else it could not tell them apart).
-TEST_F(WrenchBatchTest, BestTakesTheAvx2KernelUpToFourLanesAndTheAvx512KernelAbove) {
+// The dispatch the header documents: Best gives, bit for bit, the AVX-512
+// kernel's lanes whatever the batch's size where the CPU has AVX-512F, else
+// the AVX2 kernel's (two calls above four lanes). The two kernels' libmvec
+// functions differ in the last bit for ~1 % of these lanes (glibc 2.36), so
+// the test also counts where Best differs from the kernel it must not take;
+// if they agree everywhere (another glibc), it cannot see the dispatch and skips.
+TEST_F(WrenchBatchTest, BestTakesTheAvx512KernelWhereTheCpuHasItElseAvx2) {
   if (!aero::wrench_kernel_available(aero::WrenchKernel::Avx2)) GTEST_SKIP() << "no AVX2";
   const bool avx512 = aero::wrench_kernel_available(aero::WrenchKernel::Avx512);
-  int differs_from_other[2] = {0, 0};  // n <= 4, n > 4
+  const aero::WrenchKernel expected = avx512 ? aero::WrenchKernel::Avx512 : aero::WrenchKernel::Avx2;
+  int differs_from_avx2 = 0;
   for (int trial = 0; trial < 1600; ++trial) {
     const int n = 1 + trial % aero::WrenchBatch::kLanes;
-    const bool small = n <= 4;
-    const aero::WrenchKernel expected = small || !avx512 ? aero::WrenchKernel::Avx2 : aero::WrenchKernel::Avx512;
-    const aero::WrenchKernel other = small ? aero::WrenchKernel::Avx512 : aero::WrenchKernel::Avx2;
-    aero::WrenchBatch best, forced, wrong;
-    best.n = forced.n = wrong.n = n;
+    aero::WrenchBatch best, forced, avx2;
+    best.n = forced.n = avx2.n = n;
     for (int i = 0; i < n; ++i) {
       const Lane l = random_lane(trial + i);
       put(best, i, l);
       put(forced, i, l);
-      put(wrong, i, l);
+      put(avx2, i, l);
     }
     aero::coefficient_wrench_batch(model, best);
     aero::coefficient_wrench_batch(model, forced, expected);
-    aero::coefficient_wrench_batch(model, wrong, other);
+    aero::coefficient_wrench_batch(model, avx2, aero::WrenchKernel::Avx2);
     for (int i = 0; i < n; ++i) {
       ASSERT_TRUE(best.vector_ok[i]) << "n = " << n << " lane " << i;
       for (int j = 0; j < 3; ++j) {
         EXPECT_EQ(best.F_B_N[j][i], forced.F_B_N[j][i]) << "n = " << n << ", " << name(expected) << " lane " << i;
         EXPECT_EQ(best.M_B_N_m[j][i], forced.M_B_N_m[j][i]) << "n = " << n << ", " << name(expected) << " lane " << i;
-        if (wrong.vector_ok[i]) {
-          differs_from_other[small ? 0 : 1] +=
-              (best.F_B_N[j][i] != wrong.F_B_N[j][i]) + (best.M_B_N_m[j][i] != wrong.M_B_N_m[j][i]);
-        }
+        differs_from_avx2 += (best.F_B_N[j][i] != avx2.F_B_N[j][i]) + (best.M_B_N_m[j][i] != avx2.M_B_N_m[j][i]);
       }
     }
   }
-  if (avx512) {  // without AVX-512F there is no other kernel to tell apart: Best is AVX2 throughout
-    EXPECT_GT(differs_from_other[0], 0) << "the kernels agree bit for bit here: the test cannot see the dispatch";
-    EXPECT_GT(differs_from_other[1], 0) << "the kernels agree bit for bit here: the test cannot see the dispatch";
+  RecordProperty("lane_outputs_differing_from_avx2", std::to_string(differs_from_avx2));
+  if (avx512 && differs_from_avx2 == 0) GTEST_SKIP() << "the kernels agree bit for bit here: the dispatch is unseen";
+}
+
+// The same aircraft in lane 0 of batches of 1..8 lanes (the others random):
+// the same bits under Best, so an aircraft's wrench does not change when
+// others of its type join or leave its batch.
+TEST_F(WrenchBatchTest, ALanesResultDoesNotDependOnTheBatchSize) {
+  if (kernels().empty()) GTEST_SKIP() << "no AVX2 or AVX-512F: every lane takes the scalar path";
+  for (int probe_seed = 0; probe_seed < 200; ++probe_seed) {
+    const Lane probe = random_lane(probe_seed);
+    double F0[3] = {}, M0[3] = {};
+    for (int n = 1; n <= aero::WrenchBatch::kLanes; ++n) {
+      aero::WrenchBatch b;
+      b.n = n;
+      put(b, 0, probe);
+      for (int i = 1; i < n; ++i) put(b, i, random_lane(i));
+      aero::coefficient_wrench_batch(model, b);
+      ASSERT_TRUE(b.vector_ok[0]);
+      for (int j = 0; j < 3; ++j) {
+        if (n == 1) {
+          F0[j] = b.F_B_N[j][0];
+          M0[j] = b.M_B_N_m[j][0];
+        }
+        ASSERT_EQ(b.F_B_N[j][0], F0[j]) << "probe " << probe_seed << ", n = " << n;
+        ASSERT_EQ(b.M_B_N_m[j][0], M0[j]) << "probe " << probe_seed << ", n = " << n;
+      }
+    }
   }
-  RecordProperty("lane_outputs_differing_from_the_other_kernel",
-                 std::to_string(differs_from_other[0]) + " / " + std::to_string(differs_from_other[1]));
 }
 
 TEST_F(WrenchBatchTest, AnEmptyBatchMarksNothingValid) {

@@ -61,9 +61,9 @@ void BM_SixDofWrenchScalarX8(benchmark::State& st) {
 BENCHMARK(BM_SixDofWrenchScalarX8);
 
 // One batch of n lanes (the argument) through aero::coefficient_wrench_batch
-// (the AVX2 kernel up to four lanes, the AVX-512 one above, where the CPU
-// runs them), and each kernel alone (BM_WrenchKernelAvx2 / Avx512, skipped
-// where the CPU lacks it). Counter per_aircraft = time / n.
+// (Best: the AVX-512 kernel where the CPU runs it, else AVX2), and each
+// kernel forced (BM_WrenchKernelAvx2 / Avx512, skipped where the CPU lacks
+// it). Counter per_aircraft = time / n.
 void run_batch(benchmark::State& st, aero::WrenchKernel kernel) {
   if (!aero::wrench_kernel_available(kernel)) {
     st.SkipWithError("this CPU (or build) lacks the kernel: the batch takes the scalar path");
