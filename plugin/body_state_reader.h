@@ -43,24 +43,33 @@ inline std::string vec(const Eigen::Vector3d& v) {
 /// NaN * v = NaN). So finite p, v_B, w_B imply a finite R_NB.
 inline bool read_state(const WorldFrame& f, const btRigidBody& b, const Eigen::Matrix3d* R_BP, BodyState& x,
                        Eigen::Matrix3d& R_UB) {
-  // Written in scalars: Eigen's small products here went through stack
-  // temporaries whose narrow stores and wide reloads stalled store forwarding
-  // (perf annotate). Sums in Eigen's order (j = 0, 1, 2), so the values are
-  // those of R_UB^T v_U.
+  // Written in scalars, held in locals: Eigen's small products here went
+  // through stack temporaries whose narrow stores and wide reloads stalled
+  // store forwarding (perf annotate; R_UP R_BP^T from R_UB's own scalar
+  // stores so stalled three times per aircraft). Sums in Eigen's order
+  // (k = 0, 1, 2), so the values are those of R_UP R_BP^T and R_UB^T v_U.
   const btTransform& T = b.getWorldTransform();
   x.p_N_m = f.position_to_ned(T.getOrigin());
   const btMatrix3x3& m = T.getBasis();  // R_UP, rows
+  double r[3][3];                       // R_UB(i, j) = r[i][j]
+  if (R_BP) {
+    const Eigen::Matrix3d& B = *R_BP;  // R_UB(i, j) = sum_k R_UP(i, k) R_BP(j, k)
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) r[i][j] = (m[i][0] * B(j, 0) + m[i][1] * B(j, 1)) + m[i][2] * B(j, 2);
+  } else {
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) r[i][j] = m[i][j];
+  }
   for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) R_UB(i, j) = m[i][j];
-  if (R_BP) R_UB = (R_UB * R_BP->transpose()).eval();
-  for (int i = 0; i < 3; ++i) x.R_NB.col(i) = f.to_ned(btVector3(R_UB(0, i), R_UB(1, i), R_UB(2, i)));
+    for (int j = 0; j < 3; ++j) R_UB(i, j) = r[i][j];
+  for (int i = 0; i < 3; ++i) f.to_ned(r[0][i], r[1][i], r[2][i], x.R_NB.col(i).data());
   const btVector3& v = b.getLinearVelocity();
   const btVector3& w = b.getAngularVelocity();
   const double vx = v.x(), vy = v.y(), vz = v.z(), wx = w.x(), wy = w.y(), wz = w.z();
   const btVector3& p_U = T.getOrigin();
   double z = (p_U.x() * 0.0 + p_U.y() * 0.0) + p_U.z() * 0.0;
   for (int i = 0; i < 3; ++i) {
-    const double c0 = R_UB(0, i), c1 = R_UB(1, i), c2 = R_UB(2, i);
+    const double c0 = r[0][i], c1 = r[1][i], c2 = r[2][i];
     const double v_i = c0 * vx + c1 * vy + c2 * vz, w_i = c0 * wx + c1 * wy + c2 * wz;
     x.v_B_m_s(i) = v_i;
     x.w_B_rad_s(i) = w_i;

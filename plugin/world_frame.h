@@ -100,8 +100,17 @@ class WorldFrame {
   }
   /// v_N = R_UN^T v_U. Exact.
   Eigen::Vector3d to_ned(const btVector3& v_U) const {
-    const double x = v_U.x(), y = v_U.y(), z = v_U.z();
-    return up_ == UpAxis::Z ? Eigen::Vector3d(x, -y, -z) : Eigen::Vector3d(x, z, -y);
+    Eigen::Vector3d v_N;
+    to_ned(v_U.x(), v_U.y(), v_U.z(), v_N.data());
+    return v_N;
+  }
+  /// to_ned of (x, y, z) in U, written as three doubles to v_N[0..2]: for the
+  /// substep's hot loop, where a vector built on the stack and copied wide
+  /// stalled store forwarding (perf annotate).
+  void to_ned(double x, double y, double z, double* v_N) const {
+    v_N[0] = x;
+    v_N[1] = up_ == UpAxis::Z ? -y : z;
+    v_N[2] = up_ == UpAxis::Z ? -z : -y;
   }
 
   /// p_U = R_UN p_N: N's origin is the Bullet world origin, so a position
