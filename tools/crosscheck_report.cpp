@@ -1,7 +1,9 @@
 #include "tools/crosscheck_report.h"
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <stdexcept>
 
 #include "tools/plot.h"
 
@@ -38,9 +40,13 @@ void print_crosscheck(std::ostream& out, const CrosscheckResult& r) {
           ++n;
         }
       }
-      out << std::setw(11) << std::setprecision(3) << (n ? mean / n : std::nan(""));
+      if (n) {
+        out << std::setw(11) << std::setprecision(3) << mean / n;
+      } else {
+        out << std::setw(11) << "-";
+      }
     }
-    out << "   (mean observed order over the dt pairs)\n";
+    out << "   (mean observed order over the dt pairs; -: no error to measure)\n";
   }
 }
 
@@ -57,6 +63,28 @@ void plot_crosscheck(const CrosscheckResult& r, const std::string& title, const 
       }
       if (!c.x.empty()) curves.push_back(c);
     }
+  }
+  if (curves.empty()) {
+    throw std::runtime_error("cross-check plot " + png_path +
+                             ": every plotted error (u, q, theta, down) is exactly 0 or not finite: nothing to draw "
+                             "on log axes (the printed table and the JSON hold the values)");
+  }
+  // A first-order guide (error proportional to dt: Bullet's semi-implicit
+  // Euler), a factor 3 below the lowest Bullet point at the largest step.
+  double x_min = HUGE_VAL, x_max = 0, y_at_max = HUGE_VAL;
+  for (const auto& run : r.runs) {
+    if (run.engine != "bullet") continue;
+    x_min = std::min(x_min, run.dt_s);
+    x_max = std::max(x_max, run.dt_s);
+  }
+  for (const XyCurve& c : curves) {
+    if (c.label.rfind("bullet", 0) != 0) continue;
+    for (size_t j = 0; j < c.x.size(); ++j)
+      if (c.x[j] == x_max) y_at_max = std::min(y_at_max, c.y[j]);
+  }
+  if (x_min < x_max && std::isfinite(y_at_max)) {
+    const double y1 = y_at_max / 3.0;
+    curves.push_back(XyCurve{"slope 1 (first order)", {x_min, x_max}, {y1 * x_min / x_max, y1}, true});
   }
   plot_loglog(curves, title + ": largest error vs the native reference", "dt [s]", "max |error| (SI)", png_path);
 }

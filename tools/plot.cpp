@@ -5,7 +5,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -139,10 +141,42 @@ void plot_flight(const std::vector<PlotSeries>& series, const std::string& title
 
 void plot_loglog(const std::vector<XyCurve>& curves, const std::string& title, const std::string& x_label,
                  const std::string& y_label, const std::string& png_path) {
+  const auto plottable = [](double x, double y) { return std::isfinite(x) && std::isfinite(y) && x > 0 && y > 0; };
+  double x_lo = HUGE_VAL, x_hi = -HUGE_VAL, y_lo = HUGE_VAL, y_hi = -HUGE_VAL;
+  for (const XyCurve& c : curves) {
+    for (size_t j = 0; j < c.x.size() && j < c.y.size(); ++j) {
+      if (!plottable(c.x[j], c.y[j])) continue;
+      x_lo = std::min(x_lo, c.x[j]);
+      x_hi = std::max(x_hi, c.x[j]);
+      y_lo = std::min(y_lo, c.y[j]);
+      y_hi = std::max(y_hi, c.y[j]);
+    }
+  }
+  if (!(x_lo <= x_hi)) throw std::invalid_argument("plot_loglog: no positive finite point to plot");
+  std::vector<double> xs;  // the distinct x of the data curves: labelled when few (a dt list)
+  for (const XyCurve& c : curves)
+    for (size_t j = 0; j < c.x.size() && j < c.y.size(); ++j)
+      if (!c.reference && plottable(c.x[j], c.y[j])) xs.push_back(c.x[j]);
+  std::sort(xs.begin(), xs.end());
+  xs.erase(std::unique(xs.begin(), xs.end()), xs.end());
+  const double margin = std::pow(10.0, 0.2);  // a fifth of a decade each side
   TempDir dir;
   std::ostringstream gp;
-  gp << "set logscale xy\nset grid\nset key top left\nset title " << quoted(title) << "\nset xlabel "
-     << quoted(x_label) << "\nset ylabel " << quoted(y_label) << "\nplot ";
+  gp.precision(17);
+  gp << "set logscale xy\nset grid xtics ytics mxtics mytics lc rgb '#dddddd'\n"
+     << "set key outside right top Left reverse\nset rmargin 28\n"
+     << "set format x '%.4g'\nset format y '%.0e'\n"
+     << "set xrange [" << x_lo / margin << ":" << x_hi * margin << "]\n"
+     << "set yrange [" << y_lo / margin << ":" << y_hi * margin << "]\n"
+     ;
+  if (!xs.empty() && xs.size() <= 8) {
+    gp << "set xtics (";
+    for (size_t i = 0; i < xs.size(); ++i) gp << (i ? ", " : "") << xs[i];
+    gp << ")\n";
+  }
+  gp << "set title " << quoted(title) << "\nset xlabel " << quoted(x_label) << "\nset ylabel " << quoted(y_label)
+     << "\nplot ";
+  bool first = true;
   for (size_t i = 0; i < curves.size(); ++i) {
     std::string name = "c";  // piecewise, as above
     name += std::to_string(i);
@@ -150,8 +184,17 @@ void plot_loglog(const std::vector<XyCurve>& curves, const std::string& title, c
     const std::string f = (dir.path / name).string();
     std::ofstream out(f);
     out.precision(17);
-    for (size_t j = 0; j < curves[i].x.size(); ++j) out << curves[i].x[j] << " " << curves[i].y[j] << "\n";
-    gp << (i ? ", " : "") << quoted(f) << " using 1:2 with linespoints title " << quoted(curves[i].label);
+    size_t points = 0;
+    for (size_t j = 0; j < curves[i].x.size() && j < curves[i].y.size(); ++j) {
+      if (!plottable(curves[i].x[j], curves[i].y[j])) continue;
+      out << curves[i].x[j] << " " << curves[i].y[j] << "\n";
+      ++points;
+    }
+    if (points == 0) continue;
+    gp << (first ? "" : ", ") << quoted(f) << " using 1:2 "
+       << (curves[i].reference ? "with lines dt 2 lw 1.5 lc rgb '#808080'" : "with linespoints lw 1.5 ps 1.2")
+       << " title " << quoted(curves[i].label);
+    first = false;
   }
   gp << "\n";
   run_gnuplot(dir, gp.str(), png_path);

@@ -20,10 +20,16 @@ struct PlotSeries {
 /// Throws std::runtime_error if gnuplot is missing or fails.
 void plot_flight(const std::vector<PlotSeries>& series, const std::string& title, const std::string& png_path);
 
-/// A log-log plot of y(x) per named curve (e.g. max error vs step size).
+/// A log-log plot of y(x) per named curve (e.g. max error vs step size):
+/// data curves as lines with points, reference curves (e.g. a slope-1 guide)
+/// as grey dashed lines; both axes span the data (a fifth of a decade beyond
+/// it), ticks as 1e-05 etc., the legend right of the plot. Non-positive or
+/// non-finite points are left out (no logarithm); a plot with no point left
+/// throws std::invalid_argument.
 struct XyCurve {
   std::string label;
   std::vector<double> x, y;
+  bool reference = false;
 };
 void plot_loglog(const std::vector<XyCurve>& curves, const std::string& title, const std::string& x_label,
                  const std::string& y_label, const std::string& png_path);
