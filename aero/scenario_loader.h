@@ -91,7 +91,11 @@
 //                                      #     run; default: no limit
 //   output:                            # optional
 //     log_every: 1                     #   log every N-th step, N >= 1; default 1
-//     columns: [alpha_deg]             #   extra log columns; names of letters, digits, _ and .; no repeats
+//     columns: [alpha_deg, mach]       #   extra log columns after the standard ones, no repeats: the
+//                                      #   derived quantities of aero/derived_quantities.h (alpha_deg,
+//                                      #   beta_deg, phi_deg, theta_deg, psi_deg, gamma_deg, p_deg_s,
+//                                      #   q_deg_s, r_deg_s, delta_e_deg, delta_a_deg, delta_r_deg, V_kt,
+//                                      #   alt_ft, mach, qbar_Pa, rho_kg_m3, ground_speed_m_s)
 //
 // Cross checks: at least one body; names unique across aircraft and rigid
 // bodies; model coefficient only for coefficient-form aircraft files; an

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "aero/atmosphere.h"
+#include "aero/derived_quantities.h"
 #include "aero/scenario_loader_detail.h"
 #include "aero/yaml_fields.h"
 
@@ -200,6 +201,12 @@ OutputSettings read_output(const Section& root) {
       if (!c.IsScalar() || !valid_id(c.Scalar()) || c.Scalar().find('-') != std::string::npos) {
         r.fail(c.Mark(), cols->field(i), "must be a column name (letters, digits, _ and .), got " + describe_kind(c),
                "write the column names as plain words, e.g. [alpha_deg, beta_deg]");
+      }
+      if (!parse_derived_quantity(c.Scalar())) {
+        const std::string near = closest(c.Scalar(), derived_quantity_names());
+        r.fail(c.Mark(), cols->field(i), "unknown column '" + c.Scalar() + "'",
+               (near.empty() ? std::string() : "did you mean '" + near + "'? ") +
+                   "the extra columns are: " + join(derived_quantity_names()));
       }
       for (std::size_t j = 0; j < out.columns.size(); ++j) {
         if (out.columns[j] == c.Scalar()) {

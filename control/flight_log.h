@@ -40,6 +40,12 @@ struct FlightLog {
   std::vector<std::string> extra_columns;
 };
 
+/// Appends the derived quantities `names` (aero/derived_quantities.h, e.g.
+/// "alpha_deg", "mach") to the log's extra columns, one value per sample.
+/// Throws std::invalid_argument naming an unknown quantity (the scenario
+/// loader rejects those first, at their line) or one already a column.
+void append_derived_columns(FlightLog& log, const std::vector<std::string>& names);
+
 /// Sample of a state under a chain's held values (air data from its wind and gust).
 FlightSample make_sample(double t_s, const aero::RigidBodyState& s, const aero::Controls& deflections,
                          const aero::SixDofParams& air_mass);

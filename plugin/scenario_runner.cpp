@@ -120,11 +120,7 @@ PreparedRun prepare_run(const aero::Scenario& sc, const RunOverrides& ov) {
   if (st.steps > 100000000) throw std::runtime_error("simulation: more than 1e8 steps (duration / dt)");
 
   run.log_every = sc.output.log_every;
-  if (!sc.output.columns.empty()) {
-    throw std::runtime_error(sc.source_file + ": field 'output.columns': '" + sc.output.columns.front() +
-                             "': extra log columns are not supported yet; the CSV always has the standard columns; "
-                             "fix: remove the field");
-  }
+  run.columns = sc.output.columns;
   if (st.engine == aero::EngineKind::Linear && !sc.rigid_bodies.empty()) {
     throw std::invalid_argument(sc.source_file + ": field 'rigid_bodies[0]': rigid body '" + sc.rigid_bodies[0].name +
                                 "' cannot run on the linear engine (it linearizes aircraft at a trim); fix: run "
@@ -293,6 +289,7 @@ std::vector<control::FlightLog> run_prepared(PreparedRun& run) {
   for (std::size_t i = 0; i < logs.size() && i < run.bodies.size(); ++i) {
     if (run.bodies[i].vision_records) append_vision_columns(logs[i], *run.bodies[i].vision_records);
   }
+  for (control::FlightLog& log : logs) control::append_derived_columns(log, run.columns);
   return logs;
 }
 

@@ -41,6 +41,8 @@ struct PreparedBody {
 struct PreparedRun {
   aero::SimulationSettings settings;  ///< with the overrides applied
   int log_every = 1;
+  /// Derived log columns (output.columns; aero/derived_quantities.h), after any vision columns.
+  std::vector<std::string> columns;
   std::function<void(double t_s)> progress;  ///< optional, called every 10000 steps
   /// Optional, polled every step: true stops the run (status "interrupted", the log kept).
   std::function<bool()> stop_requested;
@@ -59,7 +61,8 @@ struct PreparedRun {
 PreparedRun prepare_run(const aero::Scenario& scenario, const RunOverrides& overrides = {});
 
 /// Runs the prepared bodies on the settings' engine; one log per body. Bodies
-/// with a vision sensor get the log columns of plugin::vision_log_columns().
+/// with a vision sensor get the log columns of plugin::vision_log_columns(),
+/// every body then the derived columns `columns`.
 /// Throws std::invalid_argument for a combination an engine cannot run
 /// (e.g. rigid bodies on the linear engine).
 std::vector<control::FlightLog> run_prepared(PreparedRun& run);

@@ -431,6 +431,8 @@ std::vector<BadCase> bad_cases() {
   c.push_back({"turbulence without model", ac + kSim + "wind:\n  turbulence:  #<-\n    intensity: light\n",
                "wind.turbulence.model", "missing (required: turbulence model)"});
   c.push_back({"log_every zero", ac + kSim + "output: {log_every: 0}  #<-\n", "output.log_every", "must lie between 1"});
+  c.push_back({"unknown column", ac + kSim + "output:\n  columns: [mach, alpha_degs]  #<-\n", "output.columns[1]",
+               "unknown column 'alpha_degs'", "did you mean 'alpha_deg'?"});
   c.push_back({"column listed twice", ac + kSim + "output:\n  columns:\n    - alpha_deg\n    - alpha_deg  #<-\n",
                "output.columns[1]", "'alpha_deg' is listed twice"});
   // The default trim (the reference, 10668 m) has no line of its own: the error points at the entry.

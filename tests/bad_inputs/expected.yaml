@@ -231,7 +231,7 @@
 - {file: scenarios/log_every_fraction.yaml, command: simulate, field: 'output.log_every', reason: 'must be a whole number'}
 - {file: scenarios/columns_duplicate.yaml, command: simulate, field: 'output.columns[1]', reason: 'is listed twice'}
 - {file: scenarios/columns_bad_name.yaml, command: simulate, field: 'output.columns[0]', reason: 'must be a column name'}
-- {file: scenarios/columns_unsupported.yaml, command: simulate, field: 'output.columns', reason: 'not supported'}
+- {file: scenarios/columns_unknown.yaml, command: simulate, field: 'output.columns[1]', reason: 'unknown column'}
 - {file: scenarios/output_unknown.yaml, command: simulate, field: 'output.format', reason: 'unknown field'}
 - {file: scenarios/missing_duration.yaml, command: simulate, field: 'simulation.duration_s', reason: 'missing (required)'}
 - {file: scenarios/missing_dt.yaml, command: simulate, field: 'simulation.dt_s', reason: 'missing (required)'}

@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "aero/atmosphere.h"
 #include "aero/scenario_loader.h"
 #include "tests/test_constants.h"
 #include "plugin/scenario_runner.h"
@@ -116,6 +117,34 @@ TEST_F(SimulateCli, CsvHasTheDocumentedColumnsAndTheLibrarysNumbers) {
   // The elevator pulse starts at 2 s: -1 deg commanded, the lagged and rate-limited
   // surface has just started to move in the last logged step.
   EXPECT_LT(t.rows.back()[t.column("delta_e_rad")], t.rows.front()[t.column("delta_e_rad")]);
+}
+
+// GIVEN the demo scenario with output.columns WHEN simulated THEN the CSV
+// ends with those columns, in that order, holding the standard columns'
+// values converted (alpha_deg = alpha_rad 180 / pi, alt_ft = alt_m / 0.3048)
+// and mach = V / a(h) of the atmosphere (second path: aero::isa1976).
+TEST_F(SimulateCli, OutputColumnsAppendTheDerivedQuantitiesToTheCsv) {
+  std::string text = read(copy_scenario(kRecovery, "cols.yaml"));
+  const std::string out = "output:\n";
+  ASSERT_NE(text.find(out), std::string::npos);
+  text.replace(text.find(out), out.size(), out + "  columns: [alt_ft, alpha_deg, mach]\n");
+  write(dir / "cols.yaml", text);
+  for (const char* engine : {"bullet", "native", "linear"}) {
+    const CliRun r = cli({"simulate", path("cols.yaml"), "--engine", engine, "--duration", "1", "--out", path("c.csv")});
+    ASSERT_EQ(r.status, 0) << engine << ": " << r.err;
+    const tools::CsvTable t = tools::parse_csv(read(dir / "c.csv"));
+    ASSERT_GE(t.columns.size(), 3u);
+    EXPECT_EQ(std::vector<std::string>(t.columns.end() - 3, t.columns.end()),
+              (std::vector<std::string>{"alt_ft", "alpha_deg", "mach"}))
+        << engine;
+    ASSERT_FALSE(t.rows.empty());
+    for (const auto& row : t.rows) {
+      EXPECT_NEAR(row[t.column("alpha_deg")], row[t.column("alpha_rad")] * 180 / M_PI, 1e-12) << engine;
+      EXPECT_NEAR(row[t.column("alt_ft")], row[t.column("alt_m")] / 0.3048, 1e-9) << engine;
+      EXPECT_NEAR(row[t.column("mach")], row[t.column("V_m_s")] / aero::isa1976(row[t.column("alt_m")]).a_m_s, 1e-12)
+          << engine;
+    }
+  }
 }
 
 // Determinism: the same scenario twice gives byte-identical CSVs, on each engine.

@@ -19,4 +19,4 @@ simulation:
     ground: {enabled: true, altitude_m: 0}
 output:
   log_every: 1
-  columns: [alpha_deg]
+  columns: [mach, alpha_degs]
