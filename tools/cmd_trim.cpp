@@ -42,8 +42,9 @@ Command add_trim_command(CLI::App& app) {
       out << trim_json(r).dump(2) << "\n";
     } else {
       constexpr double deg = 180.0 / M_PI;
-      out << "trim of " << t.aircraft.name << " (" << aero::to_string(aero::parse_aero_model_kind(o->model))
-          << " model) at V = " << t.request.V_m_s << " m/s, altitude " << t.request.altitude_m << " m\n"
+      out << (r.converged ? "trim of " : "NO trim (the best point found, which does not hold) of ") << t.aircraft.name
+          << " (" << aero::to_string(aero::parse_aero_model_kind(o->model)) << " model) at V = " << t.request.V_m_s
+          << " m/s, altitude " << t.request.altitude_m << " m\n"
           << std::fixed << std::setprecision(4) << "  alpha    " << std::setw(10) << r.alpha_rad * deg << " deg\n"
           << "  beta     " << std::setw(10) << r.beta_rad * deg << " deg\n"
           << "  theta    " << std::setw(10) << r.theta_rad * deg << " deg\n"
