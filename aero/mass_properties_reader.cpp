@@ -1,5 +1,7 @@
 // The mass and inertia fields every body in an aircraft or scenario file has
 // (aero/yaml_fields.h: mass_property_keys, read_mass_properties).
+#include <cmath>
+#include <cstdio>
 #include <string>
 #include <utility>
 #include <vector>
@@ -44,9 +46,26 @@ MassProperties read_mass_properties(const Section& s, const std::string& body) {
               "check the inertia values and their units (kg m^2 vs slug ft^2)");
     }
   }
-  if (!(Ixx.si * Izz.si - Ixz.si * Ixz.si > 0.0)) {
+  // |Ixz| < sqrt(Ixx) sqrt(Izz) rather than Ixx Izz - Ixz^2 > 0: the product
+  // underflows to 0 for tiny (but valid) inertias.
+  if (!(std::abs(Ixz.si) < std::sqrt(Ixx.si) * std::sqrt(Izz.si))) {
     fail_at(r, Ixz, "Ixz too large: Ixx Izz - Ixz^2 must be > 0 for a positive definite inertia tensor",
             "check Ixz and its units; |Ixz| must be below sqrt(Ixx Izz)");
+  }
+  // The triangle inequality holds for the PRINCIPAL moments, not only for the
+  // diagonal: in the x-z plane they are (Ixx + Izz) / 2 -+ d / 2 with
+  // d = sqrt((Ixx - Izz)^2 + 4 Ixz^2), and the binding inequality is
+  // I3 - I1 = d <= Iyy (the others follow from the diagonal's).
+  const double d = std::hypot(Ixx.si - Izz.si, 2.0 * Ixz.si);
+  if (d > Iyy.si + tol) {
+    char numbers[160];
+    std::snprintf(numbers, sizeof numbers, "principal moments %.6g, %.6g, %.6g kg m^2",
+                  0.5 * (Ixx.si + Izz.si - d), Iyy.si, 0.5 * (Ixx.si + Izz.si + d));
+    fail_at(r, Ixz,
+            std::string("with this Ixz the ") + numbers +
+                " break the triangle inequality (the largest exceeds the sum of the other two: no rigid body has "
+                "them; sqrt((Ixx - Izz)^2 + 4 Ixz^2) must not exceed Iyy)",
+            "check Ixz and its units; with these Ixx, Iyy, Izz |Ixz| can be at most sqrt(Iyy^2 - (Ixx - Izz)^2) / 2");
   }
   MassProperties out;
   out.mass_kg = m.si;

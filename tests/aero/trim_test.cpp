@@ -37,6 +37,23 @@ TEST(Trim, F4cReferenceIsItsOwnTrim) {
   EXPECT_LT(t.residual, 1e-9);
 }
 
+// The F-4C's perturbation model at 20 m/s (its reference is 178 m/s): the
+// solver's only zero of the residual has theta = 177.6 deg, the attitude of an
+// aircraft on the opposite heading (an adversarial audit found it reported
+// as converged). cos(theta) > 0 in every steady flight: it must be refused.
+TEST(Trim, AnEquilibriumWithTheNoseBeyondTheVerticalIsNoTrim) {
+  const aero::Aircraft ac = aero::load_aircraft(source_path("worlds/aircraft/f4c.yaml"));
+  const aero::PerturbationModel model(ac, 9.80665);
+  aero::TrimRequest req = aero::reference_trim_request(ac);
+  req.V_m_s = 20.0;
+  const aero::TrimResult t = aero::trim(ac, model, params_of(ac), req);
+  EXPECT_FALSE(t.converged);
+  EXPECT_LE(std::cos(t.theta_rad), 0.0);  // the solution the check refuses (not some other failure)
+  EXPECT_NE(t.message.find("beyond the vertical"), std::string::npos) << t.message;
+  // and the reference speed still trims (the check does not refuse normal solutions)
+  EXPECT_TRUE(aero::trim(ac, model, params_of(ac), aero::reference_trim_request(ac)).converged);
+}
+
 class NavionTrim : public ::testing::Test {
  protected:
   NavionTrim() : ac(aero::load_aircraft(source_path("worlds/aircraft/navion.yaml"))), model(ac) {}

@@ -130,6 +130,7 @@
 - {file: aircraft/inertia_Ixz_too_negative.yaml, command: trim, field: 'mass.Ixz_slug_ft2', reason: 'positive definite'}
 - {file: aircraft/f4c_inertia_triangle.yaml, command: trim, field: 'mass.Izz_kg_m2', reason: 'larger than the sum'}
 - {file: aircraft/f4c_inertia_Ixz.yaml, command: trim, field: 'mass.Ixz_kg_m2', reason: 'positive definite'}
+- {file: aircraft/f4c_inertia_Ixz_principal.yaml, command: trim, field: 'mass.Ixz_kg_m2', reason: 'break the triangle inequality'}
 - {file: aircraft/nonfinite_00_weight_lb.yaml, command: trim, field: 'mass.weight_lb', reason: 'must be a finite number'}
 - {file: aircraft/nonfinite_01_weight_lb.yaml, command: trim, field: 'mass.weight_lb', reason: 'must be a finite number'}
 - {file: aircraft/nonfinite_02_Ixx_slug_ft2.yaml, command: trim, field: 'mass.Ixx_slug_ft2', reason: 'must be a finite number'}

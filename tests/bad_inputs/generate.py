@@ -320,6 +320,10 @@ for name, old, new, field, reason in [
 add(A, "f4c_inertia_triangle", sub(F4C, "Izz_kg_m2: 189496", "Izz_kg_m2: 250000"), "mass.Izz_kg_m2",
     "larger than the sum")
 add(A, "f4c_inertia_Ixz", sub(F4C, "Ixz_kg_m2: 2952", "Ixz_kg_m2: 90000"), "mass.Ixz_kg_m2", "positive definite")
+# Positive definite (78000 < sqrt(Ixx Izz) = 80147) but the principal moments
+# 1530, 165669, 221864 break the triangle inequality (221864 > 1530 + 165669).
+add(A, "f4c_inertia_Ixz_principal", sub(F4C, "Ixz_kg_m2: 2952", "Ixz_kg_m2: 78000"), "mass.Ixz_kg_m2",
+    "break the triangle inequality")
 
 # ---- NaN and infinities ----
 for i, (old, new, field) in enumerate([
