@@ -96,7 +96,16 @@ RunwaySpec read_runway(const Section& scene) {
   const Quantity h = s->quantity(kCameraHeading, false, 0.0, "the runway heading from north");
   require_abs_below(s->reader(), h, 2.0 * M_PI + 1e-12, "360 deg");
   rw.heading_rad = h.si;
-  rw.length_m = positive(*s, kLength, rw.length_m, "the runway length");
+  const Quantity len = s->quantity(kLength, false, rw.length_m, "the runway length");
+  if (len.present) require_positive(s->reader(), len, "give the runway length > 0");
+  // The texture paints a centre-line dash every 50 m: a bound keeps it finite
+  // (a 1e15 m runway drew for hours). The longest runways are ~5.5 km.
+  constexpr double kMaxRunwayLength_m = 20000.0;
+  if (len.si > kMaxRunwayLength_m) {
+    fail_at(s->reader(), len, "is longer than any runway (at most 20 km, got " + fmt(len.si) + " m)",
+            "give the runway length in metres (length_m) or feet (length_ft)");
+  }
+  rw.length_m = len.si;
   const Quantity w = s->quantity(kWidth, false, rw.width_m, "the runway width");
   if (w.present) require_positive(s->reader(), w, "give the runway width > 0");
   if (w.si > rw.length_m) {

@@ -1,6 +1,7 @@
 #include "plugin/scenario_runner.h"
 
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "aero/aero_model_factory.h"
@@ -102,6 +103,14 @@ control::CommandSource fed_command_source(control::PilotCommand pilot,
 
 }  // namespace
 
+namespace {
+std::string short_number(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", x);
+  return buf;
+}
+}  // namespace
+
 PreparedRun prepare_run(const aero::Scenario& sc, const RunOverrides& ov) {
   PreparedRun run;
   run.settings = sc.simulation;
@@ -111,13 +120,25 @@ PreparedRun prepare_run(const aero::Scenario& sc, const RunOverrides& ov) {
   if (ov.dt_s) st.dt_s = *ov.dt_s;
   if (ov.duration_s) st.duration_s = *ov.duration_s;
   if (ov.substeps) st.substeps = *ov.substeps;
-  if (!(st.dt_s > 0) || !(st.duration_s > 0) || st.substeps < 1 || !std::isfinite(st.dt_s) ||
-      !std::isfinite(st.duration_s)) {
-    throw std::runtime_error("simulation needs dt > 0, duration > 0 and substeps >= 1");
+  // The file's values were checked by the loader; an override (--dt,
+  // --duration, --substeps) gets the same checks here.
+  if (!(st.dt_s > 0) || !(st.duration_s > 0) || !std::isfinite(st.dt_s) || !std::isfinite(st.duration_s)) {
+    throw std::runtime_error("simulation needs a finite dt > 0 and duration > 0 (dt_s / --dt, duration_s / --duration)");
+  }
+  if (st.substeps < 1 || st.substeps > 1000000) {
+    throw std::runtime_error("simulation: substeps " + std::to_string(st.substeps) +
+                             " must lie between 1 and 10^6 (substeps / --substeps)");
+  }
+  if (st.dt_s > st.duration_s) {
+    throw std::runtime_error("simulation: the step dt " + short_number(st.dt_s) + " s is longer than the duration " +
+                             short_number(st.duration_s) + " s (dt_s / --dt, duration_s / --duration)");
   }
   const double n = st.duration_s / st.dt_s;
+  if (!(n <= 1e8)) {  // compared as a double: a cast of 3e300 to long long is undefined
+    throw std::runtime_error("simulation: more than 1e8 steps (duration / dt = " + short_number(n) +
+                             "; dt_s / --dt, duration_s / --duration)");
+  }
   st.steps = std::abs(n - std::round(n)) < 1e-9 * std::max(1.0, n) ? std::llround(n) : static_cast<long long>(std::ceil(n));
-  if (st.steps > 100000000) throw std::runtime_error("simulation: more than 1e8 steps (duration / dt)");
 
   run.log_every = sc.output.log_every;
   run.columns = sc.output.columns;

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "aero/atmosphere.h"
+#include "tools/cli_validators.h"
 #include "tools/commands.h"
 
 namespace tools {
@@ -12,7 +13,7 @@ Command add_atmosphere_command(CLI::App& app) {
   auto* sub = app.add_subcommand("atmosphere", "US Standard Atmosphere 1976 at a geometric altitude");
   auto altitude_m = std::make_shared<double>(0.0);
   auto json = std::make_shared<bool>(false);
-  sub->add_option("--altitude", *altitude_m, "geometric altitude [m]")->required();
+  sub->add_option("--altitude", *altitude_m, "geometric altitude [m]")->required()->check(kFiniteNumber);
   sub->add_flag("--json", *json, "print JSON");
   return [altitude_m, json](std::ostream& out) {
     const aero::AtmosphereState s = aero::isa1976(*altitude_m);

@@ -12,6 +12,7 @@
 
 #include "control/discretize.h"
 #include "control/lqr.h"
+#include "tools/cli_validators.h"
 #include "tools/commands.h"
 #include "tools/json_io.h"
 #include "tools/lqr_system.h"
@@ -93,7 +94,7 @@ Command add_lqr_command(CLI::App& app) {
   auto o = std::make_shared<Options>();
   sub->add_option("system", o->system, "system file (worlds/systems/*.yaml)")->required();
   auto* discrete = sub->add_flag("--discrete", o->discrete, "discretize by zero-order hold and use the DARE (dlqr)");
-  auto* dt_opt = sub->add_option("--dt", o->dt_s, "sample period [s] of the discrete regulator")->check(CLI::PositiveNumber);
+  auto* dt_opt = sub->add_option("--dt", o->dt_s, "sample period [s] of the discrete regulator")->check(kPositiveNumber);
   discrete->needs(dt_opt);
   dt_opt->needs(discrete);
   sub->add_flag("--json", o->json, "print JSON instead of tables");

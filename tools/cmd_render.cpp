@@ -11,8 +11,10 @@
 #include "plugin/camera_recorder.h"
 #include "plugin/camera_setup.h"
 #include "plugin/scenario_runner.h"
+#include "tools/cli_validators.h"
 #include "tools/atomic_file.h"
 #include "tools/commands.h"
+#include "tools/interrupt.h"
 
 namespace tools {
 
@@ -26,7 +28,7 @@ Command add_render_command(CLI::App& app) {
   sub->add_option("scenario", o->scenario, "scenario file (worlds/*.yaml) with a camera: on an aircraft")->required();
   sub->add_option("--time", o->time_s, "simulated time of the frame [s] (0: the initial state)")
       ->required()
-      ->check(CLI::NonNegativeNumber);
+      ->check(kNonNegativeNumber);
   sub->add_option("--out", o->out, "PNG of the camera's image (written whole or not at all)")->required();
   sub->add_option("--aircraft", o->aircraft, "the aircraft whose camera renders (default: the first with a camera)");
   return [o](std::ostream& out) {
@@ -53,7 +55,10 @@ Command add_render_command(CLI::App& app) {
         states = s;
         t_frame = t;
       };
+      run.stop_requested = [] { return interrupt_requested(); };  // Ctrl-C / SIGTERM end the flight
       const std::vector<control::FlightLog> logs = plugin::run_prepared(run);
+      throw_if_interrupted("the flight to the frame was stopped at t = " + std::to_string(t_frame) +
+                           " s; nothing was written");
       for (const auto& log : logs) {
         if (!log.status.ok) {
           throw std::runtime_error("run stopped at t = " + std::to_string(log.status.t_s) + " s before the frame at " +

@@ -10,6 +10,7 @@
 #include "plugin/camera_recorder.h"
 #include "plugin/camera_setup.h"
 #include "plugin/scenario_runner.h"
+#include "tools/cli_validators.h"
 #include "tools/atomic_file.h"
 #include "tools/commands.h"
 #include "tools/flight_csv.h"
@@ -42,9 +43,10 @@ Command add_simulate_command(CLI::App& app) {
   sub->add_option("--integrator", o->integrator, "native engine: rk4 | dormand_prince | abm")
       ->check(CLI::IsMember({"rk4", "dormand_prince", "abm"}));
   sub->add_option("--dt", o->dt, "step [s] (logging and control; Bullet steps dt / substeps)")
-      ->check(CLI::PositiveNumber);
-  sub->add_option("--substeps", o->substeps, "Bullet substeps per step")->check(CLI::PositiveNumber);
-  sub->add_option("--duration", o->duration, "simulated time [s]")->check(CLI::PositiveNumber);
+      ->check(kPositiveNumber);
+  sub->add_option("--substeps", o->substeps, "Bullet substeps per step (1 .. 10^6, as the file's)")
+      ->check(kPositiveNumber & CLI::Range(1, 1000000));
+  sub->add_option("--duration", o->duration, "simulated time [s]")->check(kPositiveNumber);
   sub->add_option("--out", o->out, "CSV of the run (written whole or not at all)")->required();
   sub->add_option("--plot", o->plot, "PNG of the main responses");
   sub->add_option("--video", o->video, "AVI (MJPG) of every camera frame, at the camera's rate (engine bullet)");
@@ -59,6 +61,14 @@ Command add_simulate_command(CLI::App& app) {
     std::vector<std::string> inputs = {o->scenario};
     for (const auto& a : sc.aircraft) inputs.push_back(a.resolved_file);
     check_outputs_spare_inputs(outputs, inputs);
+    for (const std::string& output : outputs) {  // before the run, not after it: a long run lost to a typo
+      const std::filesystem::path dir = std::filesystem::absolute(output).parent_path();
+      std::error_code ec;
+      if (!std::filesystem::is_directory(dir, ec)) {
+        throw std::runtime_error("cannot write '" + output + "': its folder '" + dir.string() +
+                                 "' does not exist; nothing was run");
+      }
+    }
     if (o->video.empty() && !o->video_aircraft.empty()) throw std::runtime_error("--video-aircraft needs --video");
     plugin::RunOverrides ov;
     if (!o->engine.empty()) ov.engine = aero::engine_kind_from(o->engine);

@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "aero/scenario_loader.h"
+#include "tools/cli_validators.h"
 #include "tools/atomic_file.h"
 #include "tools/interrupt.h"
 #include "tools/text_split.h"
@@ -108,20 +109,20 @@ Command add_upset_study_command(CLI::App& app) {
                   "FIELD=START:STOP:STEP,... over phi_deg, theta_deg, psi_deg, p_deg_s, q_deg_s, r_deg_s; "
                   "default phi_deg=0:90:15,theta_deg=-30:30:15 (others 0)");
   sub->add_option("--t-settle-max", o->t_settle_max_s, "latest settling time counted as recovered [s]")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositiveNumber);
   sub->add_option("--angle-tol-deg", o->angle_tol_deg, "phi, theta tolerance around the trim [deg]")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositiveNumber);
   sub->add_option("--rate-tol-deg-s", o->rate_tol_deg_s, "p, q, r tolerance around the trim [deg/s]")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositiveNumber);
   sub->add_option("--alpha-max-deg", o->alpha_max_deg,
                   "alpha limit [deg]; default: the aircraft's coefficient-model alpha_max, else 20.05 deg (0.35 rad)");
-  sub->add_option("--n-max", o->n_max, "load-factor limit |n_z| [g]")->check(CLI::PositiveNumber);
+  sub->add_option("--n-max", o->n_max, "load-factor limit |n_z| [g]")->check(kPositiveNumber);
   sub->add_option("--engine", o->engine, "bullet | native | linear (default: the scenario's)")
       ->check(CLI::IsMember({"bullet", "native", "linear"}));
   sub->add_option("--duration", o->duration, "simulated time per case [s] (default: the scenario's)")
-      ->check(CLI::PositiveNumber);
-  sub->add_option("--dt", o->dt, "step [s] (default: the scenario's)")->check(CLI::PositiveNumber);
-  sub->add_option("--jobs", o->jobs, "parallel flights (default: the number of cores)")->check(CLI::PositiveNumber);
+      ->check(kPositiveNumber);
+  sub->add_option("--dt", o->dt, "step [s] (default: the scenario's)")->check(kPositiveNumber);
+  sub->add_option("--jobs", o->jobs, "parallel flights (default: the number of cores)")->check(kPositiveNumber);
   sub->add_flag("--json", o->json, "JSON instead of the table");
   sub->add_option("--plot", o->plot, "PNG map phi0 vs theta0, one panel per candidate (gnuplot)");
   return [o](std::ostream& out) {

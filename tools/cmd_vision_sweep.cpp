@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "aero/scenario_loader.h"
+#include "tools/cli_validators.h"
 #include "tools/atomic_file.h"
 #include "tools/commands.h"
 #include "tools/interrupt.h"
@@ -41,11 +42,11 @@ Command add_vision_sweep_command(CLI::App& app) {
                   "camera latencies [s], comma-separated, each >= 0 (default 0,0.05,0.1,0.2,0.3)");
   sub->add_option("--out", o->out, "CSV, one row per case (written whole or not at all)")->required();
   sub->add_option("--duration", o->duration, "simulated time per run [s] (default: the scenario's)")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositiveNumber);
   sub->add_option("--stable-rate-deg-s", o->stable_rate_deg_s,
                   "largest late |w_B - w_B,twin| still called stable [deg/s] (default 3)")
-      ->check(CLI::PositiveNumber);
-  sub->add_option("--jobs", o->jobs, "parallel flights (default 1: rendering is the cost)")->check(CLI::PositiveNumber);
+      ->check(kPositiveNumber);
+  sub->add_option("--jobs", o->jobs, "parallel flights (default 1: rendering is the cost)")->check(kPositiveNumber);
   return [o](std::ostream& out) {
     const std::vector<double> rates = parse_sweep_list(o->rates, "--rates", false);
     const std::vector<double> latencies = parse_sweep_list(o->latencies, "--latencies", true);

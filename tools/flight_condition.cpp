@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "aero/aircraft_loader.h"
+#include "tools/cli_validators.h"
 
 namespace tools {
 
@@ -13,13 +14,13 @@ void FlightConditionOptions::add_to(CLI::App& app) {
       ->check(CLI::IsMember({"auto", "perturbation", "coefficient"}));
   app.add_option("--mode", mode, "trim: level | climb | turn (default: the file's reference condition)")
       ->check(CLI::IsMember({"level", "climb", "turn"}));
-  app.add_option("--speed", speed_m_s, "true airspeed [m/s] (default: reference)");
-  app.add_option("--altitude", altitude_m, "geometric altitude [m] (default: reference)");
-  app.add_option("--gamma-deg", gamma_deg, "flight-path angle [deg] (climb, turn)");
-  auto* rate = app.add_option("--turn-rate-deg-s", turn_rate_deg_s, "turn rate [deg/s], + = right (turn)");
-  auto* bank = app.add_option("--bank-deg", bank_deg, "bank angle [deg] (turn)");
+  app.add_option("--speed", speed_m_s, "true airspeed [m/s] (default: reference)")->check(kPositiveNumber);
+  app.add_option("--altitude", altitude_m, "geometric altitude [m] (default: reference)")->check(kFiniteNumber);
+  app.add_option("--gamma-deg", gamma_deg, "flight-path angle [deg] (climb, turn)")->check(kFiniteNumber);
+  auto* rate = app.add_option("--turn-rate-deg-s", turn_rate_deg_s, "turn rate [deg/s], + = right (turn)")->check(kFiniteNumber);
+  auto* bank = app.add_option("--bank-deg", bank_deg, "bank angle [deg] (turn)")->check(kFiniteNumber);
   rate->excludes(bank);
-  app.add_option("--gravity", g_m_s2, "gravity [m/s^2]")->check(CLI::PositiveNumber);
+  app.add_option("--gravity", g_m_s2, "gravity [m/s^2]")->check(kPositiveNumber);
   app.add_flag("--json", json, "print JSON (SI units, radians) instead of a table");
 }
 

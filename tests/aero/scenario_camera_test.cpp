@@ -148,6 +148,9 @@ TEST(ScenarioCamera, BadFieldsNameFileLineFieldAndReason) {
        "0..255"},
       {"runway wider than long", kCameraHead + kCameraTail + "scene:\n  runway: {length_m: 40, width_m: 45}   #<-\n",
        "scene.runway.width_m", "must not exceed"},
+      // 1e15 m passed the loader and the texture's dash loop ran for hours
+      {"runway longer than any", kCameraHead + kCameraTail + "scene:\n  runway: {length_m: 1e15}   #<-\n",
+       "scene.runway.length_m", "longer than any runway"},
   });
 }
 

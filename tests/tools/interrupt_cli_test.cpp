@@ -196,6 +196,25 @@ TEST_F(InterruptCli, SigintDuringAnUpsetStudyKeepsThePreviousPlot) {
   EXPECT_EQ(names_in(dir / "out"), (std::vector<std::string>{"map.png"}));
 }
 
+// render flies the scenario to --time before drawing: SIGINT during that
+// flight ends it (it used to run to the end: 72 s for --time 2000), exit 130,
+// and the previous image stays.
+TEST_F(InterruptCli, SigintDuringARendersFlightStopsItAndKeepsThePreviousImage) {
+  write(out("f.png"), "previous image\n");
+  const auto start = std::chrono::steady_clock::now();
+  const pid_t pid = spawn({"render", kWorlds + "/f4c_vision_attitude_hold.yaml", "--time", "2000", "--out",
+                           out("f.png")});
+  ASSERT_GT(pid, 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  ASSERT_EQ(::kill(pid, SIGINT), 0);
+  EXPECT_EQ(wait_status(pid), 130);
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(30));
+  EXPECT_NE(last_line(read(dir / "stderr.txt")).find("interrupted by SIGINT"), std::string::npos)
+      << read(dir / "stderr.txt");
+  EXPECT_EQ(read(out("f.png")), "previous image\n");
+  EXPECT_EQ(names_in(dir / "out"), (std::vector<std::string>{"f.png"}));
+}
+
 // In-process: a stop requested before the run starts writes nothing and keeps
 // the previous file; the status is 128 + the signal.
 TEST_F(InterruptCli, AStopBeforeTheRunKeepsThePreviousFile) {

@@ -147,6 +147,44 @@ TEST_F(SimulateCli, OutputColumnsAppendTheDerivedQuantitiesToTheCsv) {
   }
 }
 
+// An output into a folder that does not exist is refused before the run (it
+// used to be found after the whole run, the CSV already written).
+TEST_F(SimulateCli, APlotIntoAMissingFolderIsRefusedBeforeTheRunAndNothingIsWritten) {
+  const CliRun r = cli({"simulate", kRecovery, "--duration", "1", "--out", path("x.csv"), "--plot",
+                        path("no_such_folder/p.png")});
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.err.find("does not exist; nothing was run"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "x.csv"));
+}
+
+// Overrides get the checks the file's values get (the loader's): NaN, a
+// step count beyond 1e8 (a cast of 3e300 steps to an integer was undefined:
+// "vector::reserve"), substeps beyond 10^6 (a hang), dt longer than the run.
+TEST_F(SimulateCli, OverridesOfTheStepAreCheckedAsTheFilesValuesAre) {
+  const struct {
+    std::vector<std::string> args;
+    std::string reason;
+  } cases[] = {
+      {{"--dt", "nan"}, "--dt: must be a finite number"},
+      {{"--dt", "0"}, "--dt: must be > 0"},
+      {{"--dt", "0x10"}, "not a decimal number"},
+      {{"--duration", "inf"}, "--duration: must be a finite number"},
+      {{"--dt", "1e-300"}, "more than 1e8 steps"},
+      {{"--duration", "1e300"}, "more than 1e8 steps"},
+      {{"--substeps", "1000000000"}, "--substeps"},
+      {{"--dt", "10", "--duration", "3"}, "longer than the duration"},
+  };
+  for (const auto& c : cases) {
+    std::vector<std::string> args = {"simulate", kRecovery, "--out", path("x.csv")};
+    args.insert(args.end(), c.args.begin(), c.args.end());
+    const CliRun r = cli(args);
+    EXPECT_NE(r.status, 0) << joined(c.args);
+    EXPECT_NE(r.err.find(c.reason), std::string::npos) << joined(c.args) << ": " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;  // one line
+    EXPECT_FALSE(fs::exists(dir / "x.csv")) << joined(c.args);
+  }
+}
+
 // Determinism: the same scenario twice gives byte-identical CSVs, on each engine.
 TEST_F(SimulateCli, SameRunTwiceGivesByteIdenticalCsvOnEveryEngine) {
   std::vector<std::string> csv;
