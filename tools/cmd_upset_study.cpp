@@ -158,6 +158,17 @@ Command add_upset_study_command(CLI::App& app) {
       throw_if_interrupted("upset study stopped; no table, JSON or plot written");
     }
 
+    // A configuration error (e.g. a controller's sample period that is no
+    // whole multiple of --dt) fails every flight alike: that is no study.
+    for (std::size_t j = 0; j < candidates.size() && !results.empty(); ++j) {
+      const std::string& first = results.front()[j].status;
+      bool all_same_error = first.rfind("error: ", 0) == 0;
+      for (const auto& row : results) all_same_error = all_same_error && row[j].status == first;
+      if (all_same_error) {
+        throw std::runtime_error("upset study: every flight of candidate '" + candidates[j].name +
+                                 "' failed the same way (" + first + "); no table, JSON or plot written");
+      }
+    }
     std::vector<std::size_t> recovered(candidates.size(), 0);
     for (const auto& row : results) {
       for (std::size_t j = 0; j < row.size(); ++j) recovered[j] += row[j].recovered ? 1 : 0;

@@ -192,6 +192,20 @@ TEST_F(UpsetStudyCli, BadGridStringsAreOneLineErrors) {
   }
 }
 
+// GIVEN a --dt that the LQR's 50 Hz sample period is no whole multiple of WHEN
+// studied THEN every flight fails alike: exit 1 naming the candidate and the
+// reason, no table (it printed "0 / 2 recovered" and exited 0).
+TEST_F(UpsetStudyCli, AConfigurationErrorInEveryFlightIsAFailureNotAStudy) {
+  const CliRun r = run_cli_in_process({"upset-study", kBase, "--controllers", "lqr=" + kLqr, "--grid",
+                                       "phi_deg=0:20:20,theta_deg=0:0:1", "--engine", "native", "--duration", "1",
+                                       "--dt", "0.03", "--json"});
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(count_lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("every flight of candidate 'lqr' failed the same way"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("whole multiple"), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+}
+
 // GIVEN the tiny grid and two candidates WHEN run with --jobs 1 and --jobs 2 THEN
 // identical JSON (results are placed by case index, each flight independent).
 TEST_F(UpsetStudyCli, JobsDoNotChangeTheResults) {
