@@ -149,6 +149,9 @@ std::vector<double> parse_dt_list(const std::string& text) {
       throw std::invalid_argument("--dt-list: '" + item + "' is not a step size (use e.g. 1/60,1/120,0.005)");
     }
     if (!(v > 0) || !std::isfinite(v)) throw std::invalid_argument("--dt-list: step '" + item + "' must be > 0");
+    for (const double earlier : out) {  // an order between equal steps is 0 / 0
+      if (earlier == v) throw std::invalid_argument("--dt-list: step '" + item + "' is listed twice");
+    }
     out.push_back(v);
   }
   if (out.empty()) throw std::invalid_argument("--dt-list is empty");

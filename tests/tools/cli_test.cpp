@@ -84,6 +84,10 @@ TEST(Cli, FailuresGiveAStatusAndOneLine) {
       {"trim", kNavion, "--bank-deg", "20"},
       {"trim", kNavion, "--mode", "hover"},
       {"modes", kNavion, "--form", "magic"},
+      {"modes", kNavion, "--form", "classical", "--speed", "60"},  // the classical form ignores trim options
+      {"atmosphere", "--altitude", ""},                              // an empty value is no number
+      {"trim", kNavion, "--gravity", "nan"},
+      {"trim", kF4c, "--speed", "20"},  // the only equilibrium has theta 177.6 deg
       {"linearize", kF4c, "--model", "coefficient"},
       {"frobnicate"},
   };

@@ -279,6 +279,7 @@ TEST_F(SimulateCli, BadInputsExitNonZeroWithOneLine) {
       {"crosscheck", scenario, "--dt-list", "1/0", "--json"},
       {"crosscheck", scenario, "--dt-list", "1/60,,1/120", "--json"},
       {"crosscheck", scenario, "--dt-list", "", "--json"},
+      {"crosscheck", scenario, "--dt-list", "0.01,0.01", "--json"},  // an order between equal steps is 0 / 0
   };
   for (const auto& args : bad) {
     const CliRun r = cli(args);
