@@ -4,6 +4,9 @@
 #include <yaml-cpp/parser.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
+#include <array>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -80,6 +83,49 @@ YAML::Node parse_document(const Reader& r, const std::string& text, const std::s
   return doc;
 }
 
+namespace {
+
+// Aircraft, scenario and system files are a few kB (the largest shipped one,
+// worlds/aircraft/f4c.yaml, is 2.6 kB). 64 MiB is far beyond any real one and
+// still a bounded read: a path to /dev/zero, a disk image or a log fails at
+// once instead of filling the memory.
+constexpr std::uintmax_t kMaxTextFileBytes = std::uintmax_t{64} << 20;
+
+/// What a file that is neither regular nor a directory is, for the message.
+std::string kind_of_special_file(const std::filesystem::file_status& s) {
+  namespace fs = std::filesystem;
+  if (fs::is_character_file(s)) return "a character device";
+  if (fs::is_block_file(s)) return "a block device";
+  if (fs::is_fifo(s)) return "a FIFO (named pipe)";
+  if (fs::is_socket(s)) return "a socket";
+  return "an unknown kind of file";
+}
+
+/// `bytes` is "at least" when the read stopped at the cap (the file grew after its size was taken).
+[[noreturn]] void fail_too_large(const std::string& path, const std::string& kind, const std::string& bytes) {
+  throw LoadError(path, 0, "",
+                  "too large for " + kind + ": " + bytes + " bytes (the limit is " +
+                      std::to_string(kMaxTextFileBytes) + " bytes, 64 MiB)",
+                  "give the path of a .yaml file (aircraft, scenario and system files are a few kB)");
+}
+
+/// The content of the open `in`, at most the cap: the read stops at cap + 1
+/// bytes, so that a file growing while read is refused too, never read whole.
+std::string read_bounded(std::ifstream& in, const std::string& path, const std::string& kind) {
+  std::string text;
+  std::array<char, 1 << 16> chunk{};
+  while (in && text.size() <= kMaxTextFileBytes) {
+    const std::uintmax_t room = kMaxTextFileBytes + 1 - text.size();
+    in.read(chunk.data(), static_cast<std::streamsize>(std::min<std::uintmax_t>(chunk.size(), room)));
+    text.append(chunk.data(), static_cast<std::size_t>(in.gcount()));
+  }
+  if (in.bad()) throw LoadError(path, 0, "", "error while reading the file", "check the file and its permissions");
+  if (text.size() > kMaxTextFileBytes) fail_too_large(path, kind, "at least " + std::to_string(text.size()));
+  return text;
+}
+
+}  // namespace
+
 std::string read_text_file(const std::string& path, const std::string& kind) {
   std::error_code ec;
   const std::filesystem::path p(path);
@@ -89,12 +135,19 @@ std::string read_text_file(const std::string& path, const std::string& kind) {
   if (std::filesystem::is_directory(p, ec)) {
     throw LoadError(path, 0, "", "is a directory, not " + kind, "give the path of a .yaml file");
   }
+  // Before opening: opening a FIFO waits for a writer, and /dev/zero or
+  // /dev/urandom never end. status() follows symbolic links, so a link to a
+  // YAML file reads and a link to a device is refused.
+  const std::filesystem::file_status st = std::filesystem::status(p, ec);
+  if (!std::filesystem::is_regular_file(st)) {
+    throw LoadError(path, 0, "", "not a regular file (" + kind_of_special_file(st) + ")",
+                    "give the path of a .yaml file");
+  }
+  const std::uintmax_t size = std::filesystem::file_size(p, ec);
+  if (!ec && size > kMaxTextFileBytes) fail_too_large(path, kind, std::to_string(size));
   std::ifstream in(path, std::ios::binary);
   if (!in) throw LoadError(path, 0, "", "cannot open the file for reading", "check its permissions");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw LoadError(path, 0, "", "error while reading the file", "check the file and its permissions");
-  return ss.str();
+  return read_bounded(in, path, kind);
 }
 
 }  // namespace aero::yaml_fields

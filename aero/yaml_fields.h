@@ -186,8 +186,11 @@ void require_positive(const Reader& r, const Quantity& q, const std::string& fix
 YAML::Node parse_document(const Reader& r, const std::string& text, const std::string& empty_fix,
                           const std::string& multi_fix);
 
-/// The whole content of the file at `path`. Fails (no line) when it is missing,
-/// a directory ("is a directory, not <kind>"), or unreadable.
+/// The whole content of the file at `path` (symbolic links followed). Fails (no
+/// line) when it is missing, a directory ("is a directory, not <kind>"), not a
+/// regular file ("not a regular file (a character device)": /dev/zero, a FIFO),
+/// larger than 64 MiB ("too large for <kind>": checked before reading, and the
+/// read stops there), or unreadable.
 std::string read_text_file(const std::string& path, const std::string& kind);
 
 // ---- mass properties (aircraft files' "mass:" section, scenario rigid bodies) ------------------

@@ -12,10 +12,12 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <sstream>
 #include <stdexcept>
 
+#include "tools/atomic_file.h"
 #include "tools/flight_csv.h"
 #include "tools/interrupt.h"
 
@@ -74,23 +76,14 @@ void run_gnuplot(const TempDir& dir, const std::string& script, const std::strin
     throw std::runtime_error("gnuplot failed writing '" + png_path + "'" + (first.empty() ? "" : ": " + first) +
                              " (is gnuplot installed? apt-get install gnuplot-nox)");
   }
-  std::error_code ec;
-  std::filesystem::rename(tmp_png, png_path, ec);
-  if (ec == std::errc::cross_device_link) {  // temp dir on another file system: stage beside the target
-    const std::filesystem::path target(png_path);
-    std::string staged_name = ".";  // built piecewise: "literal" + std::string trips GCC 12's -Wrestrict (PR 105651)
-    staged_name += target.filename().string();
-    staged_name += ".tmp";
-    const std::filesystem::path staged = (target.has_parent_path() ? target.parent_path() : ".") / staged_name;
-    ec.clear();
-    std::filesystem::copy_file(tmp_png, staged, std::filesystem::copy_options::overwrite_existing, ec);
-    if (!ec) std::filesystem::rename(staged, target, ec);
-    if (ec) {
-      std::error_code ignored;
-      std::filesystem::remove(staged, ignored);
-    }
-  }
-  if (ec) throw std::runtime_error("cannot write '" + png_path + "': " + ec.message());
+  // Written by write_file_atomically (tools/atomic_file.h), not renamed from
+  // the temporary folder: a symlink stays a link, a device or FIFO is written
+  // in place instead of replaced, and a temporary folder on another file
+  // system needs no special case.
+  std::ifstream png(tmp_png, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(png)), std::istreambuf_iterator<char>());
+  if (!png.good() && !png.eof()) throw std::runtime_error("cannot read gnuplot's PNG for '" + png_path + "'");
+  write_file_atomically(png_path, bytes);
 }
 
 }  // namespace

@@ -355,16 +355,25 @@ TEST_F(SimulateCli, FailedRunKeepsThePreviousOutput) {
 // A failing plot (its directory does not exist): non-zero, one line; the CSV is
 // written whole, the PNG not, and no temporary file is left in the target
 // directory or in TMPDIR (where the plotter stages its files).
+// A gnuplot that fails after the run (here a stand-in first on PATH: it
+// writes the start of a PNG to the output its script names, then exits 1):
+// one line, the CSV whole, no PNG and no temporary left anywhere. (A missing
+// plot folder is refused before the run: OverridesOfTheStep... and
+// APlotIntoAMissingFolderIsRefusedBeforeTheRunAndNothingIsWritten.)
 TEST_F(SimulateCli, FailedPlotLeavesNoPartialFiles) {
-  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot is not installed";
   fs::create_directory(dir / "tmp");
+  fs::create_directory(dir / "fakebin");
+  write(dir / "fakebin" / "gnuplot",
+        "#!/bin/sh\nout=$(sed -n 's/^set output \"\\(.*\\)\"$/\\1/p' \"$1\")\n"
+        "printf '\\211PNG' > \"$out\"\necho 'gnuplot: stand-in failure' >&2\nexit 1\n");
+  fs::permissions(dir / "fakebin" / "gnuplot", fs::perms::owner_all);
   const BinaryRun r = binary("simulate " + kRecovery + " --engine native --duration 2 --out " + path("x.csv") +
-                                 " --plot " + path("nodir/x.png"),
-                             dir, "TMPDIR=" + path("tmp"));
+                                 " --plot " + path("x.png"),
+                             dir, "TMPDIR=" + path("tmp") + " PATH=" + path("fakebin") + ":$PATH");
   EXPECT_NE(r.status, 0);
   EXPECT_EQ(lines_in(r.err), 1) << r.err;
   EXPECT_EQ(tools::parse_csv(read(dir / "x.csv")).rows.size(), 101u);
-  EXPECT_EQ(names_in(dir), (std::vector<std::string>{"tmp", "x.csv"}));
+  EXPECT_EQ(names_in(dir), (std::vector<std::string>{"fakebin", "tmp", "x.csv"}));
   EXPECT_TRUE(names_in(dir / "tmp").empty()) << joined(names_in(dir / "tmp"));
 }
 
