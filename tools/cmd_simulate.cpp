@@ -24,6 +24,12 @@ namespace {
 std::string path_for(const std::string& out, const std::string& name, size_t n_bodies) {
   if (n_bodies == 1) return out;
   const std::filesystem::path p(out);
+  std::error_code ec;
+  const auto st = std::filesystem::status(p, ec);
+  if (std::filesystem::exists(st) && !std::filesystem::is_regular_file(st)) {  // --out /dev/null: no /dev/null.<body>
+    throw std::runtime_error("'" + out + "' is not a regular file, and " + std::to_string(n_bodies) +
+                             " bodies are written to RUN.<body>.csv beside it: give a file path");
+  }
   return (p.parent_path() / (p.stem().string() + "." + name + p.extension().string())).string();
 }
 

@@ -7,6 +7,7 @@
 // the library), and failures: non-zero status, one line on stderr, no
 // half-written or temporary files left behind.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -183,6 +184,33 @@ TEST_F(SimulateCli, OverridesOfTheStepAreCheckedAsTheFilesValuesAre) {
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;  // one line
     EXPECT_FALSE(fs::exists(dir / "x.csv")) << joined(c.args);
   }
+}
+
+// Several bodies write RUN.<body>.csv beside --out; when --out is no regular
+// file (a FIFO here, /dev/null in the audit) that would create files next to
+// it (/dev/null.a): refused, nothing written.
+TEST_F(SimulateCli, SeveralBodiesNeedAFilePathForOut) {
+  std::string text = read(kWorlds + "/rigid_body_tumble.yaml");
+  const std::string second = "  - name: tumbler\n";
+  ASSERT_NE(text.find(second), std::string::npos);
+  const std::string body = text.substr(text.find(second), text.find("simulation:") - text.find(second));
+  std::string twin = body;
+  twin.replace(0, second.size(), "  - name: twin\n");
+  const std::string alt = "altitude_m: 1000\n";
+  ASSERT_NE(twin.find(alt), std::string::npos);
+  twin.replace(twin.find(alt), alt.size(), alt + "        north_m: 200\n");  // apart: no contact
+  text.insert(text.find("simulation:"), twin);
+  write(dir / "two.yaml", text);
+  ASSERT_EQ(::mkfifo(path("fifo").c_str(), 0600), 0);
+  const CliRun r = cli({"simulate", path("two.yaml"), "--duration", "0.1", "--out", path("fifo")});
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.err.find("is not a regular file, and 2 bodies"), std::string::npos) << r.err;
+  EXPECT_EQ(names_in(dir), (std::vector<std::string>{"fifo", "two.yaml"}));
+  // and with a file path both logs are written
+  const CliRun ok = cli({"simulate", path("two.yaml"), "--duration", "0.1", "--out", path("run.csv")});
+  ASSERT_EQ(ok.status, 0) << ok.err;
+  EXPECT_TRUE(fs::exists(dir / "run.tumbler.csv"));
+  EXPECT_TRUE(fs::exists(dir / "run.twin.csv"));
 }
 
 // Determinism: the same scenario twice gives byte-identical CSVs, on each engine.
