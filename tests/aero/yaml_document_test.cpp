@@ -24,6 +24,7 @@
 #include "aero/load_error.h"
 #include "aero/yaml_fields.h"
 #include "test_paths.h"
+#include "tests/tools/test_files.h"
 
 namespace {
 
@@ -45,18 +46,9 @@ LoadError error_reading(const std::string& path) {
   return LoadError(path, 0, "", "", "");
 }
 
-class ReadTextFile : public ::testing::Test {
+class ReadTextFile : public test_files::TempDirTest {
  protected:
-  void SetUp() override {
-    std::string templ = (fs::temp_directory_path() / "aerobullet-read-text-file-XXXXXX").string();
-    ASSERT_NE(::mkdtemp(templ.data()), nullptr);
-    dir = templ;
-  }
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(dir, ec);
-  }
-  fs::path dir;
+  ReadTextFile() : TempDirTest("aerobullet-read-text-file") {}
 };
 
 // /dev/zero never ends: refused by its type, without reading. The old reader
