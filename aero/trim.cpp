@@ -197,10 +197,11 @@ TrimResult trim(const Aircraft& aircraft, const AeroModel& model, const SixDofPa
   res.evaluations = functor.evaluations;
   res.converged = std::isfinite(res.residual) && res.residual <= req.tolerance;
   // theta is unbounded, so an equilibrium can come out with the nose beyond
-  // the vertical: (phi, theta, psi) = (pi, pi - t, 0) is the attitude
-  // (0, t, pi), the aircraft flying the opposite heading (the F-4C's
+  // the vertical: (phi, theta, psi) = (0, pi - t, 0) is the attitude
+  // (pi, t, pi), the aircraft inverted on the opposite heading (the F-4C's
   // perturbation model at 20 m/s, far outside its validity: theta 177.6 deg).
-  // Steady flight has cos(theta) > 0; anything else is no trim of the request.
+  // Steady flight of this solver's requests has cos(theta) > 0 (a climb
+  // with gamma + alpha beyond 90 deg is no steady flight it offers).
   const bool reversed = res.converged && !(std::cos(z(THETA)) > 0.0);
   if (reversed) res.converged = false;
   res.alpha_rad = z(ALPHA);
@@ -224,7 +225,9 @@ TrimResult trim(const Aircraft& aircraft, const AeroModel& model, const SixDofPa
   if (reversed) {
     res.message = "trim infeasible at V = " + trim_number(req.V_m_s) + " m/s, altitude " + trim_number(req.altitude_m) +
                   " m: the only equilibrium found has theta = " + trim_number(z(THETA) * 180.0 / M_PI) +
-                  " deg (nose beyond the vertical: the aircraft flying the opposite heading), no steady flight of the "
+                  " deg (nose beyond the vertical: the aircraft " +
+                  (std::cos(z(PHI)) > 0 ? "inverted on" : "flying") +
+                  " the opposite heading), no steady flight of the "
                   "request; the model is likely used far from where it holds (a perturbation model far from its "
                   "reference speed)";
   } else if (res.converged) {

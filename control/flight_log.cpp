@@ -12,8 +12,9 @@ void append_derived_columns(FlightLog& log, const std::vector<std::string>& name
   for (const std::string& name : names) {
     const auto q = aero::parse_derived_quantity(name);
     if (!q) throw std::invalid_argument("log column '" + name + "': not a derived quantity (aero/derived_quantities.h)");
-    if (std::find(log.extra_columns.begin(), log.extra_columns.end(), name) != log.extra_columns.end())
-      throw std::invalid_argument("log column '" + name + "': already a column of '" + log.name + "'");
+    if (std::find(log.extra_columns.begin(), log.extra_columns.end(), name) != log.extra_columns.end() ||
+        std::count(names.begin(), names.end(), name) > 1)
+      throw std::invalid_argument("log column '" + name + "': already a column of '" + log.name + "' or listed twice");
     quantities.push_back(*q);
   }
   for (FlightSample& s : log.samples)

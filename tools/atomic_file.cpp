@@ -60,8 +60,12 @@ bool synced(int fd, bool in_place) {
 
 }  // namespace
 
-AtomicFile::AtomicFile(std::string path) : path_(std::move(path)), target_(final_target(path_)) {
+AtomicFile::AtomicFile(std::string path) : path_(std::move(path)), target_(path_) {
   std::error_code ec;
+  // First as the kernel resolves it: /dev/stdout on a pipe ends at a /proc
+  // link ("pipe:[N]") that names no path, but stat(2) reaches the FIFO.
+  if (is_device_or_fifo(fs::status(path_, ec)) && open_in_place()) return;
+  target_ = final_target(path_);
   const fs::file_status s = fs::status(target_, ec);  // an error (missing, no permission) is the open's to report
   if (fs::is_socket(s)) {
     fail("cannot write", "it is a socket, which cannot be opened as a file; give the path of a file");
@@ -171,11 +175,28 @@ void write_file_atomically(const std::string& path, const std::string& content) 
 
 void check_outputs_spare_inputs(const std::vector<std::string>& outputs, const std::vector<std::string>& inputs) {
   namespace fs = std::filesystem;
+  // Compared as the files the writer will reach: two dangling links to one
+  // missing file are the same output (fs::equivalent fails for it).
   const auto same = [](const std::string& a, const std::string& b) {
     std::error_code ec;
     if (fs::equivalent(a, b, ec)) return true;
-    return fs::absolute(a).lexically_normal() == fs::absolute(b).lexically_normal();
+    const auto resolved = [](const std::string& p) {
+      try {
+        return fs::absolute(final_target(p)).lexically_normal();
+      } catch (const std::exception&) {  // a loop of links: the writer reports it
+        return fs::absolute(p).lexically_normal();
+      }
+    };
+    return resolved(a) == resolved(b);
   };
+  for (const std::string& output : outputs) {  // before any work, not after it: a long run lost to a typo
+    const fs::path dir = fs::absolute(output).parent_path();
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec)) {
+      throw std::runtime_error("cannot write '" + output + "': its folder '" + dir.string() +
+                               "' does not exist; nothing was run");
+    }
+  }
   for (size_t i = 0; i < outputs.size(); ++i) {
     for (const std::string& in : inputs) {
       if (same(in, outputs[i])) {

@@ -184,16 +184,17 @@ Command add_modes_command(CLI::App& app) {
   return [o, x](std::ostream& out) {
     std::vector<control::SingleLoop> loops;
     for (const auto& f : x->feedback) loops.push_back(parse_feedback(f));
+    // The textbook form is built from the derivatives at the file's reference
+    // condition; a trim option would be silently ignored (checked before the trim).
+    if (x->form == "classical" &&
+        (!o->mode.empty() || o->speed_m_s || o->altitude_m || o->gamma_deg || o->turn_rate_deg_s || o->bank_deg)) {
+      throw std::invalid_argument("--form classical is the thesis's form at the file's reference condition: the "
+                                  "trim options (--mode, --speed, --altitude, ...) do not apply; drop them, or use "
+                                  "--form jacobian to linearize at another condition");
+    }
     const TrimmedAircraft t = trim_from_options(*o, true);
     aero::LinearModel lon, lat;
     if (x->form == "classical") {
-      // The textbook form is built from the derivatives at the file's reference
-      // condition; a trim option would be silently ignored.
-      if (!o->mode.empty() || o->speed_m_s || o->altitude_m || o->gamma_deg || o->turn_rate_deg_s || o->bank_deg) {
-        throw std::invalid_argument("--form classical is the thesis's form at the file's reference condition: the "
-                                    "trim options (--mode, --speed, --altitude, ...) do not apply; drop them, or use "
-                                    "--form jacobian to linearize at another condition");
-      }
       const aero::ClassicalModel cl = aero::classical_model(t.aircraft, t.params.g_m_s2);
       lon = cl.longitudinal;
       lat = cl.lateral;

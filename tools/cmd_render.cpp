@@ -1,6 +1,7 @@
 // `aerobullet render SCENARIO.yaml --time T --out FRAME.png [--aircraft NAME]`:
 // flies the scenario on the bullet engine to T and writes that aircraft's
 // camera image (plugin/camera_recorder.h) as a PNG, written whole or not at all.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <memory>
@@ -45,7 +46,8 @@ Command add_render_command(CLI::App& app) {
     const plugin::CameraRecorder camera(sc, idx);
     plugin::RunOverrides ov;
     ov.engine = aero::EngineKind::Bullet;
-    if (o->time_s > 0.0) ov.duration_s = o->time_s;
+    // The flight ends at the first step >= T: at least one step of the file's dt.
+    if (o->time_s > 0.0) ov.duration_s = std::max(o->time_s, sc.simulation.dt_s);
     plugin::PreparedRun run = plugin::prepare_run(sc, ov);
     std::vector<aero::RigidBodyState> states;
     for (const auto& b : run.bodies) states.push_back(b.initial);

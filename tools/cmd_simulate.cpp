@@ -21,14 +21,14 @@ namespace tools {
 namespace {
 
 // RUN.csv for one body; RUN.<name>.csv for each of several.
-std::string path_for(const std::string& out, const std::string& name, size_t n_bodies) {
+std::string path_for(const std::string& out, const std::string& name, size_t n_bodies, const char* option) {
   if (n_bodies == 1) return out;
   const std::filesystem::path p(out);
   std::error_code ec;
   const auto st = std::filesystem::status(p, ec);
   if (std::filesystem::exists(st) && !std::filesystem::is_regular_file(st)) {  // --out /dev/null: no /dev/null.<body>
-    throw std::runtime_error("'" + out + "' is not a regular file, and " + std::to_string(n_bodies) +
-                             " bodies are written to RUN.<body>.csv beside it: give a file path");
+    throw std::runtime_error(std::string(option) + " '" + out + "' is not a regular file, and " +
+                             std::to_string(n_bodies) + " bodies are written to NAME.<body>.EXT beside it: give a file path");
   }
   return (p.parent_path() / (p.stem().string() + "." + name + p.extension().string())).string();
 }
@@ -66,15 +66,10 @@ Command add_simulate_command(CLI::App& app) {
     if (!o->video.empty()) outputs.push_back(o->video);
     std::vector<std::string> inputs = {o->scenario};
     for (const auto& a : sc.aircraft) inputs.push_back(a.resolved_file);
-    check_outputs_spare_inputs(outputs, inputs);
-    for (const std::string& output : outputs) {  // before the run, not after it: a long run lost to a typo
-      const std::filesystem::path dir = std::filesystem::absolute(output).parent_path();
-      std::error_code ec;
-      if (!std::filesystem::is_directory(dir, ec)) {
-        throw std::runtime_error("cannot write '" + output + "': its folder '" + dir.string() +
-                                 "' does not exist; nothing was run");
-      }
-    }
+    check_outputs_spare_inputs(outputs, inputs);  // also: every output's folder exists
+    const size_t n_bodies = sc.aircraft.size() + sc.rigid_bodies.size();
+    path_for(o->out, "", n_bodies, "--out");  // several bodies need file paths: checked before the run
+    if (!o->plot.empty()) path_for(o->plot, "", n_bodies, "--plot");
     if (o->video.empty() && !o->video_aircraft.empty()) throw std::runtime_error("--video-aircraft needs --video");
     plugin::RunOverrides ov;
     if (!o->engine.empty()) ov.engine = aero::engine_kind_from(o->engine);
@@ -116,7 +111,7 @@ Command add_simulate_command(CLI::App& app) {
     const bool interrupted = interrupt_requested();
     std::string written;
     for (const auto& log : logs) {
-      const std::string path = path_for(o->out, log.name, logs.size());
+      const std::string path = path_for(o->out, log.name, logs.size(), "--out");
       check_outputs_spare_inputs({path}, inputs);  // RUN.<body>.csv of several bodies, too
       write_flight_csv_file(log, path);
       written += (written.empty() ? "" : ", ") + path;
@@ -125,7 +120,7 @@ Command add_simulate_command(CLI::App& app) {
       for (const std::string& w : log.warnings) out << "warning: " << log.name << ": " << w << "\n";
       if (!o->plot.empty() && !interrupted) {
         plot_flight({{log.name + " (" + log.engine + ")", &log}}, sc.name + ": " + log.name,
-                    path_for(o->plot, log.name, logs.size()));
+                    path_for(o->plot, log.name, logs.size(), "--plot"));
       }
     }
     if (interrupted) {

@@ -56,7 +56,7 @@ void plot_crosscheck(const CrosscheckResult& r, const std::string& title, const 
     for (const std::string q : {"u_m_s", "q_rad_s", "theta_rad", "down_m"}) {
       XyCurve c{engine + " " + q, {}, {}};
       for (const auto& run : r.runs) {
-        if (run.engine == engine && run.max_abs_error.at(q) > 0) {
+        if (run.engine == engine && std::isfinite(run.max_abs_error.at(q)) && run.max_abs_error.at(q) > 0) {
           c.x.push_back(run.dt_s);
           c.y.push_back(run.max_abs_error.at(q));
         }

@@ -35,6 +35,9 @@ void install_interrupt_handlers() {
   sa.sa_flags = SA_RESTART;
   sigaction(SIGINT, &sa, nullptr);
   sigaction(SIGTERM, &sa, nullptr);
+  // A FIFO (or pipe) output whose reader goes away: the write fails with
+  // EPIPE and the writer reports it in one line, instead of a silent death.
+  signal(SIGPIPE, SIG_IGN);
 }
 
 bool interrupt_requested() noexcept { return g_signal.load(std::memory_order_relaxed) != 0; }

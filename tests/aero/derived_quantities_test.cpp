@@ -92,15 +92,17 @@ TEST(DerivedQuantities, FlightPathAngleIsThePitchOfTheGroundVelocity) {
   const double theta = 12 * kPi / 180, alpha = 4 * kPi / 180;
   const Eigen::Vector3d v_B(150 * std::cos(alpha), 0, 150 * std::sin(alpha));
   EXPECT_NEAR(value(DerivedQuantity::GammaDeg, state_at(500, {0, theta, 0}, v_B)), 8.0, 1e-10);
-  // the same ground velocity, banked 60 deg about it and headed west
-  const aero::RigidBodyState level = state_at(500, {0, theta, 0}, v_B);
-  const Eigen::Vector3d v_N = level.q_NB * level.v_B_m_s;
-  const aero::RigidBodyState turned = state_at(500, {kPi / 3, theta, -kPi / 2}, v_B);
-  const Eigen::Vector3d v_N_turned = turned.q_NB * turned.v_B_m_s;
-  const double gamma_turned = std::asin(-v_N_turned.z() / v_N_turned.norm()) * 180 / kPi;
-  EXPECT_NEAR(value(DerivedQuantity::GammaDeg, turned), gamma_turned, 1e-10);
-  EXPECT_NEAR(value(DerivedQuantity::GroundSpeedMS, level), std::hypot(v_N.x(), v_N.y()), 1e-10);
-  EXPECT_NEAR(value(DerivedQuantity::GroundSpeedMS, level), 150 * std::cos(8 * kPi / 180), 1e-10);
+  // A velocity built in N from gamma = 8 deg and a track chi = 30 deg,
+  // v_N = V (cos g cos chi, cos g sin chi, -sin g), seen from a banked, yawed
+  // attitude: gamma and the ground speed V cos g whatever the attitude.
+  const double g = 8 * kPi / 180, chi = kPi / 6, V = 150;
+  const Eigen::Vector3d v_N(V * std::cos(g) * std::cos(chi), V * std::cos(g) * std::sin(chi), -V * std::sin(g));
+  for (const aero::EulerAngles& e : {aero::EulerAngles{kPi / 3, theta, -kPi / 2}, aero::EulerAngles{-0.4, -0.2, 2.5}}) {
+    const Eigen::Quaterniond q = aero::quaternion_from_euler(e);
+    const aero::RigidBodyState s = state_at(500, e, q.conjugate() * v_N);
+    EXPECT_NEAR(value(DerivedQuantity::GammaDeg, s), 8.0, 1e-10);
+    EXPECT_NEAR(value(DerivedQuantity::GroundSpeedMS, s), V * std::cos(g), 1e-10);
+  }
   EXPECT_EQ(value(DerivedQuantity::GammaDeg, state_at(500, {}, {0, 0, 0})), 0.0);  // at rest: 0, not NaN
 }
 

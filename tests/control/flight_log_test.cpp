@@ -37,6 +37,7 @@ TEST(AppendDerivedColumns, AnUnknownOrRepeatedNameIsRefusedAndTheLogIsUnchanged)
   control::FlightLog log = log_of_two_samples();
   EXPECT_THROW(control::append_derived_columns(log, {"alpha_deg", "alpha_degs"}), std::invalid_argument);
   EXPECT_THROW(control::append_derived_columns(log, {"camera"}), std::invalid_argument);
+  EXPECT_THROW(control::append_derived_columns(log, {"alt_ft", "alt_ft"}), std::invalid_argument);
   control::append_derived_columns(log, {"mach"});
   EXPECT_THROW(control::append_derived_columns(log, {"mach"}), std::invalid_argument);
   EXPECT_EQ(log.extra_columns, (std::vector<std::string>{"camera", "mach"}));

@@ -119,6 +119,19 @@ TEST_F(AtomicFileTest, ADanglingLinkCreatesItsTarget) {
   EXPECT_EQ(names_in(dir), (std::vector<std::string>{"fresh.csv", "link.csv"}));
 }
 
+// Two dangling links to one missing file are one output (the writer would
+// write both into it): refused, as two paths naming one file are. An output
+// into a folder that does not exist is refused before any work.
+TEST_F(AtomicFileTest, TwoOutputsReachingOneFileThroughDanglingLinksAreRefused) {
+  fs::create_symlink("nothere.csv", dir / "d1");
+  fs::create_symlink("nothere.csv", dir / "d2");
+  const std::string err = error_of([&] { tools::check_outputs_spare_inputs({path("d1"), path("d2")}, {}); });
+  EXPECT_NE(err.find("two outputs name the same file"), std::string::npos) << err;
+  const std::string missing = error_of([&] { tools::check_outputs_spare_inputs({path("no/x.csv")}, {}); });
+  EXPECT_NE(missing.find("does not exist; nothing was run"), std::string::npos) << missing;
+  EXPECT_NO_THROW(tools::check_outputs_spare_inputs({path("d1"), path("other.csv")}, {}));
+}
+
 // A dangling link into a missing directory fails naming the link and its target; nothing is created.
 TEST_F(AtomicFileTest, ADanglingLinkIntoAMissingDirectoryFailsNamingBoth) {
   fs::create_symlink("gone/run.csv", dir / "link.csv");

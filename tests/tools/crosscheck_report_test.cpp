@@ -1,7 +1,9 @@
 // The cross-check's printed summary and its log-log plot (tools/crosscheck_report.h,
 // tools/plot.h), on a hand-made result whose errors are known.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -72,8 +74,15 @@ bool is_png(const std::filesystem::path& p) {
   return in && std::string(sig, 8) == std::string("\x89PNG\r\n\x1a\n", 8);
 }
 
+bool have_gnuplot() { return std::system("command -v gnuplot >/dev/null 2>&1") == 0; }
+
+std::filesystem::path scratch(const std::string& name) {  // per process: parallel test runs do not collide
+  return std::filesystem::temp_directory_path() / ("aerobullet_" + std::to_string(::getpid()) + "_" + name);
+}
+
 TEST(CrosscheckReport, PlotsAPngWithTheFirstOrderGuide) {
-  const std::filesystem::path png = std::filesystem::temp_directory_path() / "aerobullet_crosscheck_report_test.png";
+  if (!have_gnuplot()) GTEST_SKIP() << "gnuplot is not installed";
+  const std::filesystem::path png = scratch("crosscheck_report_test.png");
   std::filesystem::remove(png);
   tools::plot_crosscheck(first_order_result(), "test", png.string());
   EXPECT_TRUE(is_png(png));
@@ -81,7 +90,7 @@ TEST(CrosscheckReport, PlotsAPngWithTheFirstOrderGuide) {
 }
 
 TEST(PlotLoglog, RefusesAPlotWithNoPositiveFinitePointAndWritesNothing) {
-  const std::filesystem::path png = std::filesystem::temp_directory_path() / "aerobullet_plot_loglog_test.png";
+  const std::filesystem::path png = scratch("plot_loglog_test.png");
   std::filesystem::remove(png);
   const std::vector<tools::XyCurve> curves = {{"zero", {0.01, 0.02}, {0.0, 0.0}},
                                               {"nan", {std::nan(""), 0.01}, {1.0, -1.0}}};
@@ -90,7 +99,8 @@ TEST(PlotLoglog, RefusesAPlotWithNoPositiveFinitePointAndWritesNothing) {
 }
 
 TEST(PlotLoglog, LeavesOutTheNonPositivePointsOfACurveAndPlotsTheRest) {
-  const std::filesystem::path png = std::filesystem::temp_directory_path() / "aerobullet_plot_loglog_rest.png";
+  if (!have_gnuplot()) GTEST_SKIP() << "gnuplot is not installed";
+  const std::filesystem::path png = scratch("plot_loglog_rest.png");
   std::filesystem::remove(png);
   const std::vector<tools::XyCurve> curves = {{"some", {0.01, 0.02, 0.04}, {0.0, 1e-3, 2e-3}},
                                               {"none", {0.01}, {-1.0}}};
@@ -107,7 +117,7 @@ TEST(CrosscheckReport, APlotOfOnlyZeroErrorsIsRefusedWithTheReasonAndNoFile) {
   tools::CrosscheckResult r = first_order_result();
   for (auto& run : r.runs)
     for (auto& [q, e] : run.max_abs_error) e = 0.0;
-  const std::filesystem::path png = std::filesystem::temp_directory_path() / "aerobullet_crosscheck_zero.png";
+  const std::filesystem::path png = scratch("crosscheck_zero.png");
   std::filesystem::remove(png);
   try {
     tools::plot_crosscheck(r, "test", png.string());

@@ -81,6 +81,17 @@ TEST(RenderCli, WritesThePngTheLibraryRenders) {
   EXPECT_EQ(files, 2);
 }
 
+// --time shorter than the file's step: the flight ends at the first step >= T,
+// t = dt = 0.01 s (README "Command line"), not an error about a duration.
+TEST(RenderCli, ATimeShorterThanOneStepRendersTheFirstStep) {
+  const fs::path d = temp_dir();
+  const fs::path yaml = d / "cam.yaml";
+  std::ofstream(yaml) << scenario_text();
+  const CliRun r = run_cli_in_process({"render", yaml.string(), "--time", "0.001", "--out", (d / "f.png").string()});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("at t = 0.01 s"), std::string::npos) << r.out;
+}
+
 TEST(RenderCli, FailsOnAScenarioWithoutACameraOrAnUnknownAircraft) {
   const fs::path d = temp_dir();
   const fs::path yaml = d / "nocam.yaml";
