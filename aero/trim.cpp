@@ -142,6 +142,11 @@ TrimResult trim(const Aircraft& aircraft, const AeroModel& model, const SixDofPa
       !std::isfinite(req.bank_rad) || !std::isfinite(req.heading_rad)) {
     throw std::invalid_argument("trim: altitude, flight-path angle, turn rate, bank and heading must be finite");
   }
+  // The residuals are accelerations in g (trim.h), and a trim balances the weight.
+  if (!(std::isfinite(params.g_m_s2) && params.g_m_s2 > 0)) {
+    throw std::invalid_argument("trim: gravity must be finite and > 0 m/s^2 (got " + trim_number(params.g_m_s2) +
+                                "): a trim balances the weight");
+  }
   if (req.mode == TrimMode::Level) req.gamma_rad = 0.0;
   if (req.mode == TrimMode::Turn && req.turn_by_bank && std::abs(req.bank_rad) >= M_PI / 2 - 1e-3) {
     throw std::invalid_argument("trim: a steady turn needs |bank| < 90 deg (got " + trim_number(req.bank_rad * 180 / M_PI) +

@@ -76,6 +76,12 @@ YAML::Node parse_document(const Reader& r, const std::string& text, const std::s
   if (scan.documents == 0 || (scan.documents == 1 && doc.IsNull())) {
     r.fail(YAML::Mark::null_mark(), "", "the file is empty", empty_fix);
   }
+  if (scan.documents > 1 && doc.IsScalar()) {
+    // "oops" on a line of its own above the keys: YAML reads that text as a
+    // document of its own and the mapping below as a second one.
+    r.fail(doc.Mark(), "", "holds the stray text '" + doc.Scalar() + "' before the first key",
+           "delete it, or start the line with '#' to make it a comment");
+  }
   if (scan.documents > 1) {
     r.fail(scan.second_node.is_null() ? scan.second_start : scan.second_node, "",
            "holds more than one YAML document ('---')", multi_fix);

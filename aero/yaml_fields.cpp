@@ -126,6 +126,30 @@ std::vector<std::string> keys_of(std::initializer_list<const Alts*> groups, std:
   return k;
 }
 
+namespace {
+
+constexpr const char* kCoreTagPrefix = "tag:yaml.org,2002:";
+
+/// "tag:yaml.org,2002:str" -> "!!str"; other tags as written.
+std::string short_tag(const std::string& tag) {
+  const std::string prefix = kCoreTagPrefix;
+  return tag.rfind(prefix, 0) == 0 ? "!!" + tag.substr(prefix.size()) : tag;
+}
+
+/// A plain scalar without a tag ("?", yaml-cpp's mark for a tag to resolve), or
+/// one with an explicit core tag of `kinds` ("!!float 3"). "!!str 17642" is
+/// text by the file's own word, not a number. Quoted scalars ("!") are checked
+/// before, with their own message.
+bool untagged_or(const YAML::Node& v, std::initializer_list<const char*> kinds) {
+  const std::string& tag = v.Tag();
+  if (tag.empty() || tag == "?") return true;
+  for (const char* k : kinds)
+    if (tag == std::string(kCoreTagPrefix) + k) return true;
+  return false;
+}
+
+}  // namespace
+
 double read_number(const Reader& r, const YAML::Node& v, const YAML::Mark& key_mark, const std::string& f,
                    const std::string& what) {
   if (v.IsNull()) r.fail(key_mark, f, "has no value", "write " + what + " as a number after the colon");
@@ -135,6 +159,10 @@ double read_number(const Reader& r, const YAML::Node& v, const YAML::Mark& key_m
   if (v.Tag() == "!") {
     r.fail(v.Mark(), f, "must be a number, got the quoted text \"" + v.Scalar() + "\"",
            "remove the quotes around the number");
+  }
+  if (!untagged_or(v, {"int", "float"})) {
+    r.fail(v.Mark(), f, "must be a number, got '" + v.Scalar() + "' tagged " + short_tag(v.Tag()),
+           "remove the tag and give " + what + " as a plain number");
   }
   double x = 0.0;
   if (!YAML::convert<double>::decode(v, x)) {
@@ -301,7 +329,7 @@ bool Section::boolean(const std::string& key, bool default_value, const std::str
   if (v.IsNull()) r_.fail(e->key_node.Mark(), field(key), "has no value", fix);
   if (!v.IsScalar()) r_.fail(v.Mark(), field(key), "must be true or false, got " + describe_kind(v), fix);
   bool b = false;
-  if (v.Tag() == "!" || !YAML::convert<bool>::decode(v, b)) {
+  if (v.Tag() == "!" || !untagged_or(v, {"bool"}) || !YAML::convert<bool>::decode(v, b)) {
     r_.fail(v.Mark(), field(key), "must be true or false, got '" + v.Scalar() + "'", fix);
   }
   return b;

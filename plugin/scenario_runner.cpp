@@ -162,6 +162,12 @@ PreparedRun prepare_run(const aero::Scenario& sc, const RunOverrides& ov) {
     p.mass = a.aircraft.mass;
     p.g_m_s2 = st.gravity_m_s2;
     if (a.initial.kind == aero::InitialKind::Trim) {
+      if (!(st.gravity_m_s2 > 0.0)) {
+        throw std::invalid_argument(sc.source_file + ": field 'simulation.gravity_m_s2': is " +
+                                    short_number(st.gravity_m_s2) + " m/s^2, but aircraft '" + a.name +
+                                    "' starts from a trim, which balances its weight; fix: give g > 0, or start it "
+                                    "from an explicit state (initial.state)");
+      }
       const aero::TrimResult t = aero::trim(a.aircraft, *model, p, a.initial.trim);
       if (!t.converged) {
         throw std::runtime_error(where + ".initial.trim': aircraft '" + a.name + "' (" + a.resolved_file + "): " +

@@ -169,4 +169,21 @@ TEST_F(NavionTrim, MalformedRequestsThrow) {
   EXPECT_THROW(aero::parse_trim_mode("loop"), std::invalid_argument);
 }
 
+// The residuals are in g and a trim balances the weight: no gravity, no trim
+// (it gave a NaN residual reported as "infeasible").
+TEST_F(NavionTrim, ZeroOrNonFiniteGravityThrowsNamingGravity) {
+  aero::TrimRequest r;
+  r.V_m_s = 50;
+  for (const double g : {0.0, -9.8, std::nan("")}) {
+    aero::SixDofParams p = params_of(ac);
+    p.g_m_s2 = g;
+    try {
+      aero::trim(ac, model, p, r);
+      ADD_FAILURE() << "g = " << g << " trimmed";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("gravity"), std::string::npos) << e.what();
+    }
+  }
+}
+
 }  // namespace

@@ -19,6 +19,7 @@
 - {file: aircraft/root_is_a_scalar.yaml, command: trim, field: '', reason: 'must be a mapping of aircraft sections'}
 - {file: aircraft/root_is_a_number.yaml, command: trim, field: '', reason: 'must be a mapping of aircraft sections'}
 - {file: aircraft/two_documents.yaml, command: trim, field: '', reason: 'more than one YAML document'}
+- {file: aircraft/stray_text_line.yaml, command: trim, field: '', reason: 'stray text ''oops'' before the first key'}
 - {file: aircraft/json_array.yaml, command: trim, field: '', reason: 'must be a mapping of aircraft sections'}
 - {file: aircraft/truncated_flow_mapping.yaml, command: trim, field: '', reason: 'malformed YAML'}
 - {file: aircraft/unterminated_quote.yaml, command: trim, field: 'mass', reason: 'missing (required section'}
@@ -36,6 +37,8 @@
 - {file: aircraft/truncated_mid_value.yaml, command: trim, field: 'mass.weight_lb', reason: 'has no value'}
 - {file: aircraft/mass_is_text.yaml, command: trim, field: 'mass.weight_lb', reason: 'must be a number'}
 - {file: aircraft/mass_is_quoted.yaml, command: trim, field: 'mass.weight_lb', reason: 'quoted text'}
+- {file: aircraft/mass_is_str_tagged.yaml, command: trim, field: 'mass.weight_lb', reason: 'tagged !!str'}
+- {file: aircraft/mass_is_custom_tagged.yaml, command: trim, field: 'mass.weight_lb', reason: 'tagged !lb'}
 - {file: aircraft/mass_is_list.yaml, command: trim, field: 'mass.weight_lb', reason: 'must be a number, got a list'}
 - {file: aircraft/mass_is_mapping.yaml, command: trim, field: 'mass.weight_lb', reason: 'must be a number, got a mapping'}
 - {file: aircraft/mass_section_is_number.yaml, command: trim, field: 'mass', reason: 'must be a mapping'}
@@ -196,6 +199,8 @@
 - {file: scenarios/nul_bytes.yaml, command: simulate, field: '', reason: 'must be a mapping'}
 - {file: scenarios/root_is_a_list.yaml, command: simulate, field: '', reason: 'must be a mapping'}
 - {file: scenarios/two_documents.yaml, command: simulate, field: '', reason: 'more than one YAML document'}
+- {file: scenarios/gravity_zero_with_trim.yaml, command: simulate, field: 'simulation.gravity_m_s2', reason: 'starts from a trim, which balances its weight'}
+- {file: scenarios/bool_is_str_tagged.yaml, command: simulate, field: 'simulation.world.ground.enabled', reason: 'must be true or false'}
 - {file: scenarios/truncated_mid_flow.yaml, command: simulate, field: '', reason: 'malformed YAML'}
 - {file: scenarios/truncated_before_simulation.yaml, command: simulate, field: 'simulation', reason: 'missing (required section'}
 - {file: scenarios/truncated_mid_simulation.yaml, command: simulate, field: 'simulation.dt_s', reason: 'missing (required)'}

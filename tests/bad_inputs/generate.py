@@ -158,6 +158,8 @@ add(A, "root_is_a_list", "- mass\n- geometry\n", "", "must be a mapping of aircr
 add(A, "root_is_a_scalar", "just some text\n", "", "must be a mapping of aircraft sections")
 add(A, "root_is_a_number", "42\n", "", "must be a mapping of aircraft sections")
 add(A, "two_documents", N + "---\n" + N, "", "more than one YAML document")
+# With a comment between, yaml-cpp reads the text as a document of its own (without, "illegal map value").
+add(A, "stray_text_line", "oops\n# the Navion\n" + N, "", "stray text 'oops' before the first key")
 add(A, "json_array", '["Navion", 2750]\n', "", "must be a mapping of aircraft sections")
 
 # ---- YAML syntax ----
@@ -187,6 +189,9 @@ add(A, "truncated_mid_value", N[: N.index("weight_lb: 2750") + len("weight_lb: "
 # ---- wrong types ----
 add(A, "mass_is_text", sub(N, "weight_lb: 2750", "weight_lb: heavy"), "mass.weight_lb", "must be a number")
 add(A, "mass_is_quoted", sub(N, "weight_lb: 2750", 'weight_lb: "2750"'), "mass.weight_lb", "quoted text")
+add(A, "mass_is_str_tagged", sub(N, "weight_lb: 2750", "weight_lb: !!str 2750"), "mass.weight_lb",
+    "tagged !!str")
+add(A, "mass_is_custom_tagged", sub(N, "weight_lb: 2750", "weight_lb: !lb 2750"), "mass.weight_lb", "tagged !lb")
 add(A, "mass_is_list", sub(N, "weight_lb: 2750", "weight_lb: [2750]"), "mass.weight_lb", "must be a number, got a list")
 add(A, "mass_is_mapping", sub(N, "weight_lb: 2750", "weight_lb: {value: 2750}"), "mass.weight_lb",
     "must be a number, got a mapping")
@@ -430,6 +435,10 @@ add(S, "binary_junk", bytes(random.Random(11).randrange(256) for _ in range(300)
 add(S, "nul_bytes", b"\x00\x01\x02" * 20, "", "must be a mapping")
 add(S, "root_is_a_list", "- aircraft\n- simulation\n", "", "must be a mapping")
 add(S, "two_documents", B + "---\n" + B, "", "more than one YAML document")
+add(S, "gravity_zero_with_trim", sub(B, "  duration_s: 0.1\n", "  duration_s: 0.1\n  gravity_m_s2: 0\n"),
+    "simulation.gravity_m_s2", "starts from a trim, which balances its weight")
+add(S, "bool_is_str_tagged", sub(B, "ground: {enabled: true,", "ground: {enabled: !!str true,"),
+    "simulation.world.ground.enabled", "must be true or false")
 add(S, "truncated_mid_flow", B[: B.index("{mode: level,") + len("{mode: level, spe")], "", "malformed YAML")
 add(S, "truncated_before_simulation", B[: B.index("simulation:")], "simulation", "missing (required section")
 add(S, "truncated_mid_simulation", B[: B.index("  dt_s:")], "simulation.dt_s", "missing (required)")
