@@ -289,6 +289,37 @@ TEST_F(SimulateCli, CrosscheckJsonHasTheDocumentedKeysAndTheLibrarysNumbers) {
   EXPECT_NEAR(std::log2(e_u / e_u_120), 1.0, 0.05);
 }
 
+// --out writes the report whole to a file: the same bytes stdout gets, for the
+// JSON and for the table; nothing on stdout then. The rigid body's cross-check
+// is deterministic, so the two runs agree to the byte.
+TEST_F(SimulateCli, CrosscheckOutWritesTheReportStdoutWouldGet) {
+  const std::string tumble = kWorlds + "/rigid_body_tumble.yaml";
+  for (const bool json : {true, false}) {
+    std::vector<std::string> args = {"crosscheck", tumble, "--dt-list", "1/60,1/120"};
+    if (json) args.emplace_back("--json");
+    const CliRun to_stdout = cli(args);
+    ASSERT_EQ(to_stdout.status, 0) << to_stdout.err;
+    const std::string file = path(json ? "report.json" : "report.txt");
+    args.insert(args.end(), {"--out", file});
+    const CliRun to_file = cli(args);
+    ASSERT_EQ(to_file.status, 0) << to_file.err;
+    EXPECT_EQ(to_file.out, "");
+    EXPECT_EQ(read(file), to_stdout.out);
+    if (json) {
+      EXPECT_TRUE(nlohmann::json::parse(read(file)).contains("runs"));
+    }
+  }
+  // The output is checked before the run: not the scenario, not the plot's file.
+  const std::string scenario = copy_scenario(tumble, "s.yaml");
+  const std::string before = read(scenario);
+  EXPECT_NE(cli({"crosscheck", scenario, "--out", scenario}).status, 0);
+  EXPECT_EQ(read(scenario), before);
+  const CliRun same = cli({"crosscheck", scenario, "--out", path("a.png"), "--plot", path("a.png")});
+  EXPECT_NE(same.status, 0);
+  EXPECT_NE(same.err.find("two outputs name the same file"), std::string::npos) << same.err;
+  EXPECT_FALSE(std::filesystem::exists(path("a.png")));
+}
+
 // Every bad input: non-zero status, one line on stderr, the scenario untouched.
 TEST_F(SimulateCli, BadInputsExitNonZeroWithOneLine) {
   const std::string scenario = copy_scenario(kRecovery, "s.yaml");
