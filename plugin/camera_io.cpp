@@ -1,14 +1,9 @@
 #include "plugin/camera_io.h"
 
-#include <unistd.h>
-
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 
-#include <cerrno>
 #include <cstdio>
-#include <cstring>
-#include <filesystem>
 #include <stdexcept>
 #include <vector>
 
@@ -30,24 +25,14 @@ VideoFile::VideoFile(const std::string& path, double fps, cv::Size size) : impl_
   if (!(fps > 0.0) || size.width <= 0 || size.height <= 0) {
     throw std::invalid_argument("video '" + path + "': needs fps > 0 and a non-empty frame size");
   }
-  const std::filesystem::path target(path);
-  const std::filesystem::path dir = target.has_parent_path() ? target.parent_path() : ".";
-  std::string name = ".";
-  name += target.filename().string();
-  name += ".tmp.";
-  name += std::to_string(::getpid());
-  name += ".avi";  // OpenCV picks the container by the extension
-  tmp_ = (dir / name).string();
-  impl_->writer.open(tmp_, cv::CAP_OPENCV_MJPEG, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), fps, size, true);
-  if (!impl_->writer.isOpened()) {
-    throw std::runtime_error("cannot write the video '" + path + "' (temporary '" + tmp_ + "')");
-  }
+  impl_->writer.open(path_, cv::CAP_OPENCV_MJPEG, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), fps, size, true);
+  if (!impl_->writer.isOpened()) throw std::runtime_error("cannot write the video '" + path + "'");
 }
 
 VideoFile::~VideoFile() {
   if (!done_) {
     impl_->writer.release();
-    std::remove(tmp_.c_str());
+    std::remove(path_.c_str());
   }
 }
 
@@ -61,12 +46,6 @@ void VideoFile::write(const cv::Mat& frame) {
 
 void VideoFile::finish() {
   impl_->writer.release();
-  if (std::rename(tmp_.c_str(), path_.c_str()) != 0) {
-    const std::string why = std::strerror(errno);
-    std::remove(tmp_.c_str());
-    done_ = true;
-    throw std::runtime_error("cannot replace '" + path_ + "': " + why);
-  }
   done_ = true;
 }
 

@@ -20,11 +20,26 @@ namespace fs = std::filesystem;
 // Linux's own limit (SYMLOOP_MAX, MAXSYMLINKS) on the links followed for one path.
 constexpr int kMaxSymlinkHops = 40;
 
-/// The file `path` finally names: each symbolic link of a chain is followed
-/// (a relative target is relative to the link's directory), the last one even
-/// when it dangles, so that a write through a link reaches its target. Only the
-/// last component needs it: rename(2) replaces the last component of its
-/// target, and follows the links among the directories before it itself.
+/// A file that a rename over it would destroy rather than replace: a device or
+/// a FIFO. Missing files, regular files and directories are not: they keep the
+/// temporary and rename (a directory fails there, as it always did).
+bool is_device_or_fifo(const fs::file_status& s) {
+  return fs::is_character_file(s) || fs::is_block_file(s) || fs::is_fifo(s);
+}
+
+/// fsync(2). A FIFO or a character device such as /dev/null has
+/// nothing to sync: Linux answers EINVAL or EROFS ("does not support
+/// synchronization"), which is no failure of the write when written in place.
+bool synced(int fd, bool in_place) {
+  if (::fsync(fd) == 0) return true;
+  return in_place && (errno == EINVAL || errno == EROFS);
+}
+
+}  // namespace
+
+// Only the last component needs following: rename(2) replaces the last
+// component of its target, and follows the links among the directories before
+// it itself.
 std::string final_target(const std::string& path) {
   fs::path p(path);
   for (int hop = 0; hop <= kMaxSymlinkHops; ++hop) {
@@ -43,22 +58,10 @@ std::string final_target(const std::string& path) {
                            " (a loop of links?); give the path of a file");
 }
 
-/// A file that a rename over it would destroy rather than replace: a device or
-/// a FIFO. Missing files, regular files and directories are not: they keep the
-/// temporary and rename (a directory fails there, as it always did).
-bool is_device_or_fifo(const fs::file_status& s) {
-  return fs::is_character_file(s) || fs::is_block_file(s) || fs::is_fifo(s);
+bool is_device_or_fifo(const std::string& path) {
+  std::error_code ec;
+  return is_device_or_fifo(fs::status(path, ec));
 }
-
-/// fsync(2). A FIFO or a character device such as /dev/null has
-/// nothing to sync: Linux answers EINVAL or EROFS ("does not support
-/// synchronization"), which is no failure of the write when written in place.
-bool synced(int fd, bool in_place) {
-  if (::fsync(fd) == 0) return true;
-  return in_place && (errno == EINVAL || errno == EROFS);
-}
-
-}  // namespace
 
 AtomicFile::AtomicFile(std::string path) : path_(std::move(path)), target_(path_) {
   std::error_code ec;

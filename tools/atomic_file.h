@@ -62,6 +62,15 @@ class AtomicFile {
   bool committed_ = false;
 };
 
+/// The file a write to `path` reaches: each symbolic link of a chain followed
+/// (a relative target relative to its link's directory), the last one even when
+/// it dangles. Throws std::runtime_error for a loop of links or an unreadable link.
+std::string final_target(const std::string& path);
+
+/// True when `path` (links followed) is a character or block device or a FIFO:
+/// a file that a rename over it would destroy rather than replace.
+bool is_device_or_fifo(const std::string& path);
+
 /// AtomicFile with the whole content at once. Throws as AtomicFile.
 void write_file_atomically(const std::string& path, const std::string& content);
 

@@ -16,6 +16,7 @@
 #include "tools/flight_csv.h"
 #include "tools/interrupt.h"
 #include "tools/plot.h"
+#include "tools/staged_file.h"
 
 namespace tools {
 namespace {
@@ -86,6 +87,7 @@ Command add_simulate_command(CLI::App& app) {
     if (run.settings.steps >= 100000) {
       run.progress = [T](double t) { std::cerr << "\r  simulated " << t << " of " << T << " s" << std::flush; };
     }
+    std::unique_ptr<StagedFile> staged_video;  // declared first: removed after the writer closed it
     std::unique_ptr<plugin::VideoFile> video;
     std::unique_ptr<plugin::CameraRecorder> camera;
     if (!o->video.empty()) {
@@ -94,7 +96,9 @@ Command add_simulate_command(CLI::App& app) {
       }
       const std::size_t idx = plugin::camera_aircraft_index(sc, o->video_aircraft);
       const aero::CameraSpec& cam = sc.aircraft[idx].camera;
-      video = std::make_unique<plugin::VideoFile>(o->video, cam.rate_hz, cv::Size(cam.width_px, cam.height_px));
+      staged_video = std::make_unique<StagedFile>(o->video, ".avi");
+      video = std::make_unique<plugin::VideoFile>(staged_video->staging_path(), cam.rate_hz,
+                                                  cv::Size(cam.width_px, cam.height_px));
       camera = std::make_unique<plugin::CameraRecorder>(
           sc, idx, [v = video.get()](std::uint64_t, double, const cv::Mat& frame) { v->write(frame); });
       run.on_step = [c = camera.get()](double t, const std::vector<aero::RigidBodyState>& s) { c->observe(t, s); };
@@ -103,6 +107,7 @@ Command add_simulate_command(CLI::App& app) {
     if (run.progress) std::cerr << "\n";
     if (video) {
       video->finish();
+      staged_video->commit();
       out << sc.aircraft[plugin::camera_aircraft_index(sc, o->video_aircraft)].name << " camera: " << video->frames()
           << " frames at " << camera->rate_hz() << " Hz -> " << o->video << "\n";
     }

@@ -133,4 +133,35 @@ TEST(RenderCli, SimulateVideoWritesEveryCameraFrame) {
   EXPECT_EQ(files, 3);  // cam.yaml, run.csv, run.avi: no temporary
 }
 
+// --video through a symbolic link replaces the link's target and keeps the
+// link (it replaced the link by a file); into /dev/null it writes in place and
+// /dev/null stays a character device (as root, the rename made it a file).
+TEST(RenderCli, SimulateVideoWritesThroughALinkAndIntoADeviceInPlace) {
+  const fs::path d = temp_dir();
+  const fs::path yaml = d / "cam.yaml";
+  std::ofstream(yaml) << scenario_text();
+  fs::create_directory(d / "videos");
+  const fs::path link = d / "latest.avi", target = d / "videos" / "run.avi";
+  fs::create_symlink("videos/run.avi", link);  // dangling until the run: relative to the link's folder
+  CliRun r = run_cli_in_process({"simulate", yaml.string(), "--out", (d / "run.csv").string(), "--video", link.string()});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(fs::is_symlink(fs::symlink_status(link)));
+  cv::VideoCapture cap(target.string());
+  ASSERT_TRUE(cap.isOpened());
+  int n = 0;
+  for (cv::Mat f; cap.read(f);) ++n;
+  EXPECT_EQ(n, 21);  // as SimulateVideoWritesEveryCameraFrame
+  int files = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(d / "videos")) ++files;
+  EXPECT_EQ(files, 1);  // run.avi: no temporary beside it
+
+  if (!fs::is_character_file("/dev/null")) GTEST_SKIP() << "no /dev/null";
+  r = run_cli_in_process({"simulate", yaml.string(), "--out", (d / "run2.csv").string(), "--video", "/dev/null"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(fs::is_character_file("/dev/null"));
+  for (const auto& e : fs::directory_iterator(fs::temp_directory_path())) {
+    EXPECT_EQ(e.path().filename().string().find(".null.tmp."), std::string::npos) << e.path();
+  }
+}
+
 }  // namespace
