@@ -41,10 +41,16 @@ struct TrimProblem {
     return z;
   }
 
+  // The air-relative velocity (V, alpha, beta) in B; the state's v_B is over
+  // the ground: v_B = v_air_B + R_NB^T w_N (a steady wind: trim.h).
+  Eigen::Vector3d v_air_B(const Eigen::Matrix<double, kN, 1>& z) const {
+    return velocity_from_air_data(req.V_m_s, z(ALPHA), z(BETA));
+  }
+
   OperatingPoint point(const Eigen::Matrix<double, kN, 1>& z) const {
     OperatingPoint op;
-    op.state.v_B_m_s = velocity_from_air_data(req.V_m_s, z(ALPHA), z(BETA));
     op.state.q_NB = quaternion_from_euler({z(PHI), z(THETA), req.heading_rad});
+    op.state.v_B_m_s = v_air_B(z) + op.state.q_NB.conjugate() * k->params.wind_N_m_s;
     const double st = std::sin(z(THETA)), ct = std::cos(z(THETA));
     const double sp = std::sin(z(PHI)), cp = std::cos(z(PHI));
     op.state.w_B_rad_s = z(PSIDOT) * Eigen::Vector3d(-st, sp * ct, cp * ct);
@@ -57,10 +63,14 @@ struct TrimProblem {
     const OperatingPoint op = point(z);
     const SixDofEvaluation ev = evaluate_six_dof(op.state, op.controls, *model, *k);
     const double g = k->params.g_m_s2;
-    const Eigen::Vector3d v_N = op.state.q_NB.toRotationMatrix() * op.state.v_B_m_s;
-    const double gamma = std::asin(std::clamp(-v_N.z() / req.V_m_s, -1.0, 1.0));
+    const Eigen::Vector3d v_air_N = op.state.q_NB * v_air_B(z);
+    const double gamma = std::asin(std::clamp(-v_air_N.z() / req.V_m_s, -1.0, 1.0));
+    // The air-relative acceleration v_air_B' = v_B' + w_B x wind_B (six_dof.h):
+    // zero in steady flight through the air mass. v_B' itself is not zero in a
+    // turn in wind: the wind turns in body axes as the aircraft does.
+    const Eigen::Vector3d wind_B = op.state.q_NB.conjugate() * k->params.wind_N_m_s;
     Eigen::Matrix<double, kN, 1> r;
-    r.segment<3>(0) = ev.x_dot.segment<3>(7) / g;
+    r.segment<3>(0) = (ev.x_dot.segment<3>(7) + op.state.w_B_rad_s.cross(wind_B)) / g;
     r.segment<3>(3) = ev.x_dot.segment<3>(10);
     r(6) = gamma - req.gamma_rad;
     r(7) = z(BETA);

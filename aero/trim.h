@@ -16,6 +16,15 @@
 // [min, max] when max > min) are mapped z = mid + half sin(y), so the solver
 // never leaves the limits; a limit that binds shows as a residual that does
 // not vanish with that unknown at its bound, and is reported by name.
+//
+// A steady wind (params.wind_N_m_s) is a Galilean shift: the trim is the
+// calm-air trim of the air mass (Stevens & Lewis, 3rd ed., 3.6). V, alpha,
+// beta and gamma are air-relative, psi = heading_rad is the body's heading (the
+// ground track crabs off it), the returned v_B is over the ground
+// (v_air_B + R_NB^T w_N), and the force residuals are the air-relative
+// accelerations v_B' + w_B x wind_B. Straight flight in wind is a ground-frame
+// equilibrium too; a steady turn in wind is steady only in the air mass (its
+// ground-frame v_B turns with the wind in body axes).
 #include <string>
 #include <vector>
 

@@ -161,6 +161,7 @@ PreparedRun prepare_run(const aero::Scenario& sc, const RunOverrides& ov) {
     aero::SixDofParams p;
     p.mass = a.aircraft.mass;
     p.g_m_s2 = st.gravity_m_s2;
+    p.wind_N_m_s = sc.wind.steady_N_m_s;  // the trim is the air mass's (aero/trim.h)
     if (a.initial.kind == aero::InitialKind::Trim) {
       if (!(st.gravity_m_s2 > 0.0)) {
         throw std::invalid_argument(sc.source_file + ": field 'simulation.gravity_m_s2': is " +
@@ -183,7 +184,6 @@ PreparedRun prepare_run(const aero::Scenario& sc, const RunOverrides& ov) {
     }
     b.initial = a.initial.kind == aero::InitialKind::Trim ? aero::perturbed(b.trim.state, a.initial.perturbation)
                                                           : b.trim.state;
-    p.wind_N_m_s = sc.wind.steady_N_m_s;
     const aero::Controls u0 = b.trim.controls;
     const aero::InputSchedule inputs = a.inputs;
     control::ControllerContext cc;

@@ -169,6 +169,54 @@ TEST_F(NavionTrim, MalformedRequestsThrow) {
   EXPECT_THROW(aero::parse_trim_mode("loop"), std::invalid_argument);
 }
 
+// A steady wind is a Galilean shift (Stevens & Lewis 3.6): the trim in wind is
+// the calm-air trim of the air mass, with the wind added to v_B. Expected
+// values: the calm trim (second run of the solver, no wind); the model must see
+// V, alpha and beta = 0 as requested; straight flight is a ground-frame
+// equilibrium (x_dot of v_B and w_B zero), a turn only in the air mass.
+// Before, trim put the airspeed into v_B as the ground velocity: in a 20 m/s
+// crosswind the F-4C "trimmed" at beta -6.4 deg and rolled off at once.
+TEST_F(NavionTrim, ASteadyWindShiftsTheCalmTrimIntoTheAirMass) {
+  for (const bool turn : {false, true}) {
+    aero::TrimRequest r;
+    r.mode = turn ? aero::TrimMode::Turn : aero::TrimMode::Level;
+    r.turn_by_bank = turn;
+    r.bank_rad = turn ? 20 * kDeg : 0.0;
+    r.V_m_s = 55.0;
+    r.altitude_m = 1000.0;
+    r.heading_rad = 30 * kDeg;
+    const aero::TrimResult calm = aero::trim(ac, model, params_of(ac), r);
+    ASSERT_TRUE(calm.converged) << calm.message;
+    for (const Eigen::Vector3d& wind_N : {Eigen::Vector3d(0, 20, 0), Eigen::Vector3d(-12, 7, 3)}) {
+      aero::SixDofParams p = params_of(ac);
+      p.wind_N_m_s = wind_N;
+      const aero::TrimResult t = aero::trim(ac, model, p, r);
+      ASSERT_TRUE(t.converged) << t.message;
+      EXPECT_NEAR(t.alpha_rad, calm.alpha_rad, 1e-9);
+      EXPECT_NEAR(t.theta_rad, calm.theta_rad, 1e-9);
+      EXPECT_NEAR(t.phi_rad, calm.phi_rad, 1e-9);
+      EXPECT_NEAR(t.psi_dot_rad_s, calm.psi_dot_rad_s, 1e-9);
+      EXPECT_NEAR(t.controls.delta_e_rad, calm.controls.delta_e_rad, 1e-9);
+      EXPECT_NEAR(t.controls.delta_r_rad, calm.controls.delta_r_rad, 1e-9);
+      EXPECT_NEAR(t.controls.thrust_N, calm.controls.thrust_N, 1e-6);
+      const aero::RigidBodyConstants k(p);
+      const aero::SixDofEvaluation ev = aero::evaluate_six_dof(t.point.state, t.point.controls, model, k);
+      EXPECT_NEAR(ev.aero_inputs.air.V_m_s, 55.0, 1e-9);
+      EXPECT_NEAR(ev.aero_inputs.air.beta_rad, 0.0, 1e-9);
+      EXPECT_NEAR(ev.aero_inputs.air.alpha_rad, calm.alpha_rad, 1e-9);
+      const Eigen::Vector3d wind_B = t.point.state.q_NB.conjugate() * wind_N;
+      EXPECT_LT((t.point.state.v_B_m_s - wind_B - calm.point.state.v_B_m_s).norm(), 1e-9);
+      // v_B' + w_B x wind_B = 0 (the air-relative acceleration); straight: v_B' = 0 itself.
+      const Eigen::Vector3d v_dot = ev.x_dot.segment<3>(7), w_dot = ev.x_dot.segment<3>(10);
+      EXPECT_LT((v_dot + t.point.state.w_B_rad_s.cross(wind_B)).norm(), 1e-7);
+      EXPECT_LT(w_dot.norm(), 1e-8);
+      if (!turn) {
+        EXPECT_LT(v_dot.norm(), 1e-7);
+      }
+    }
+  }
+}
+
 // The residuals are in g and a trim balances the weight: no gravity, no trim
 // (it gave a NaN residual reported as "infeasible").
 TEST_F(NavionTrim, ZeroOrNonFiniteGravityThrowsNamingGravity) {

@@ -28,6 +28,7 @@
 #include <string>
 #include <vector>
 
+#include "aero/air_data.h"
 #include "aero/rotation.h"
 #include "aero/scenario_loader.h"
 #include "plugin/scenario_runner.h"
@@ -183,6 +184,42 @@ TEST(BulletEngine, TrimIsHeldFor60SecondsAt240Hz) {
   EXPECT_NEAR(north, n.samples.back().state.p_N_m.x() - n.samples.front().state.p_N_m.x(), 1e-6);
 }
 
+// A steady wind is a Galilean shift: the trim is the air mass's (aero/trim.h),
+// so a trimmed aircraft in a 20 m/s crosswind with an updraft flies on at its
+// trim airspeed, alpha and beta = 0, wings level, on every engine; its ground
+// track crabs with the wind. Before the trim took the wind, the F-4C started
+// at beta -6.4 deg and banked 17 deg within 2 s (an external review).
+TEST(BulletEngine, TrimInASteadyWindIsHeldOnEveryEngine) {
+  const aero::Scenario sc =
+      from_yaml(f4c_yaml("[]") + "wind: {steady_N_m_s: [0, 20, -2]}\n" + simulation_yaml("bullet", 20, 0.01));
+  const auto& q = quantities();
+  const Eigen::Vector3d wind_N(0, 20, -2);
+  for (const RunSpec& spec : {bullet(1.0 / 240, 20), RunSpec{aero::EngineKind::Native, aero::IntegratorKind::Rk4, 0.01, 20},
+                              RunSpec{aero::EngineKind::Linear, aero::IntegratorKind::Rk4, 0.01, 20}}) {
+    const control::FlightLog log = run1(sc, spec);
+    double dV = 0, beta = 0, phi = 0, dalpha = 0;
+    const control::FlightSample& s0 = log.samples.front();
+    // air data computed here from the state and the wind (not the log's own)
+    const auto air = [&wind_N](const control::FlightSample& s) {
+      return aero::air_data_from_velocity(s.state.v_B_m_s - s.state.q_NB.conjugate() * wind_N);
+    };
+    for (const control::FlightSample& s : log.samples) {
+      dV = std::max(dV, std::abs(air(s).V_m_s - 178.0));
+      beta = std::max(beta, std::abs(air(s).beta_rad));
+      phi = std::max(phi, std::abs(q.at("phi_rad")(s)));
+      dalpha = std::max(dalpha, std::abs(air(s).alpha_rad - air(s0).alpha_rad));
+    }
+    SCOPED_TRACE(log.engine);
+    EXPECT_LT(dV, 1e-9);
+    EXPECT_LT(beta, 1e-10);
+    EXPECT_LT(phi, 1e-10);
+    EXPECT_LT(dalpha, 1e-10);
+    // the ground track: 20 s of the air velocity (north) plus the wind
+    const Eigen::Vector3d moved = log.samples.back().state.p_N_m - s0.state.p_N_m;
+    EXPECT_NEAR(moved.y(), 20 * 20.0, 1e-6);
+    EXPECT_NEAR(moved.x(), 20 * 178.0, 1e-3 * 20 * 178);
+  }
+}
 
 // ---------------------------------------------------------------------------
 // 2. Elevator step, Bullet against the native engine. Truth: the native
