@@ -17,7 +17,10 @@
 namespace plugin {
 namespace {
 
-control::GustSource make_gust(const aero::TurbulenceSettings& t, std::uint64_t seed, double period_s) {
+// MIL-F-8785C's altitude model takes the height above ground: the chain's
+// altitude (above sea level) less the ground plane's.
+control::GustSource make_gust(const aero::TurbulenceSettings& t, std::uint64_t seed, double period_s,
+                              double ground_altitude_m) {
   if (t.model == aero::TurbulenceModel::None) return {};
   aero::DrydenParams params;
   switch (t.spec) {
@@ -53,9 +56,9 @@ control::GustSource make_gust(const aero::TurbulenceSettings& t, std::uint64_t s
     Eigen::Vector3d held_B_m_s = Eigen::Vector3d::Zero();
   };
   auto g = std::make_shared<Sampled>(Sampled{aero::DrydenTurbulence(params, seed), period_s});
-  return [g](double dt, double V, double h) {
+  return [g, ground_altitude_m](double dt, double V, double h) {
     if (g->elapsed_s >= (static_cast<double>(g->next_k) - 1e-6) * g->period_s) {
-      g->held_B_m_s = g->dryden.step(g->period_s, V, h);
+      g->held_B_m_s = g->dryden.step(g->period_s, V, h - ground_altitude_m);
       ++g->next_k;
     }
     g->elapsed_s += dt;
@@ -213,7 +216,8 @@ PreparedRun prepare_run(const aero::Scenario& sc, const RunOverrides& ov) {
     } else {
       command = control::make_command_source(pilot, b.controllers, p.wind_N_m_s);
     }
-    control::GustSource gust = make_gust(sc.wind.turbulence, sc.wind.turbulence.seed + index, st.dt_s);
+    control::GustSource gust = make_gust(sc.wind.turbulence, sc.wind.turbulence.seed + index, st.dt_s,
+                                          st.world.ground.altitude_m);
     if (!a.vision.present && b.controllers.empty()) {  // open loop: the Bullet engine needs no quaternion per substep
       b.chain = std::make_unique<control::AircraftChain>(model, p, make_actuators(a, u0), std::move(pilot),
                                                          std::move(gust));

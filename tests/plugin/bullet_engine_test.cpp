@@ -221,6 +221,32 @@ TEST(BulletEngine, TrimInASteadyWindIsHeldOnEveryEngine) {
   }
 }
 
+// MIL-F-8785C's turbulence scales are functions of the height above ground
+// (aero/turbulence.h): the Navion 100 m above a ground plane at 900 m draws the
+// same first gust as 100 m above a ground plane at 0 (same seed, same airspeed,
+// same height), and not the gust of 1000 m (where sigma_w is 2.2x and L_w 5x,
+// figure 7 and the low-altitude model). It took the altitude above sea level.
+TEST(ScenarioRunner, TurbulenceScalesWithTheHeightAboveTheGround) {
+  const auto first_gust = [](double altitude_m, double ground_m) {
+    const std::string text =
+        "aircraft:\n"
+        "  - name: navion\n"
+        "    file: aircraft/navion.yaml\n"
+        "    initial: {trim: {mode: level, speed_m_s: 55, altitude_m: " + std::to_string(altitude_m) + "}}\n"
+        "wind: {turbulence: {model: dryden, intensity: moderate, seed: 7}}\n"
+        "simulation: {duration_s: 0.1, dt_s: 0.01, engine: native, world: {ground: {enabled: true, altitude_m: " +
+        std::to_string(ground_m) + "}}}\n";
+    return run1(from_yaml(text), {aero::EngineKind::Native, aero::IntegratorKind::Rk4, 0.01, 0.1})
+        .samples.front()
+        .gust_B_m_s;
+  };
+  const Eigen::Vector3d at_100_over_0 = first_gust(100, 0), at_100_over_900 = first_gust(1000, 900);
+  const Eigen::Vector3d at_1000_over_0 = first_gust(1000, 0);
+  ASSERT_GT(at_100_over_0.norm(), 0.0);
+  EXPECT_LT((at_100_over_900 - at_100_over_0).norm(), 1e-9 * at_100_over_0.norm());
+  EXPECT_GT((at_1000_over_0 - at_100_over_0).norm(), 1e-3 * at_100_over_0.norm());
+}
+
 // ---------------------------------------------------------------------------
 // 2. Elevator step, Bullet against the native engine. Truth: the native
 // engine with Dormand-Prince at rtol = atol = 1e-10 inside each step, with the
