@@ -44,7 +44,11 @@ aircraft:
       max_hold_s: 2
       feeds: [localization]
 wind:
-  turbulence: {model: dryden, intensity: light, seed: 42}
+  # Light turbulence of the 10668-m cruise (MIL-F-8785C figure 7, 10^-2 curve at
+  # 35 000 ft: sigma 0.4 ft/s; L 1750 ft), given as sigma and length: the altitude
+  # model takes the height above the ground, and this ground is raised to 600 m
+  # below only for the camera (at 600 m "light" is 2.08 m/s, 17 times stronger).
+  turbulence: {model: dryden, sigma_m_s: 0.12192, length_m: 533.4, seed: 42}
 simulation:
   duration_s: 30
   dt_s: 0.01
