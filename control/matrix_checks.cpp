@@ -94,7 +94,7 @@ void check_stabilizable(const char* who, const Eigen::MatrixXd& A, const Eigen::
   // The 2-norms (each a symmetric eigenproblem) only when needed: |A|_2 <= |A|_F, so an
   // eigenvalue with Re lambda < -1e-9 max(1, |A|_F) needs no test.
   const double a_frobenius = std::max(1.0, A.norm());
-  double a_norm = -1.0, ab_norm = -1.0;
+  double a_norm = -1.0;
   for (Eigen::Index i = 0; i < n; ++i) {
     const std::complex<double> lambda = es.eigenvalues()(i);
     bool needs = discrete ? std::abs(lambda) >= 1.0 - 1e-9 : lambda.real() >= -1e-9 * a_frobenius;
@@ -105,20 +105,21 @@ void check_stabilizable(const char* who, const Eigen::MatrixXd& A, const Eigen::
     // A conjugate pair has the same rank test: do the one with imag >= 0; a real
     // eigenvalue in real arithmetic (cheaper).
     if (!needs || lambda.imag() < 0.0) continue;
-    if (ab_norm < 0.0) {
-      Eigen::MatrixXd AB(n, n + m);
-      AB << A, B;
-      ab_norm = std::max(1.0, AB.operatorNorm());
-    }
-    double smin = 0.0;
-    const double thr = 1e-9 * ab_norm;
+    // Relative to the tested matrix itself (its Frobenius norm, within sqrt(n) of
+    // its 2-norm): scale-free. A floor such as max(1, |[A, B]|) made a ZOH model
+    // at a high sample rate "not stabilizable" (there A_d - I and B_d shrink with
+    // dt while |[A_d, B_d]| ~ 1: the F-4C at 1 kHz), and so a plant with its
+    // time in kiloseconds.
+    double smin = 0.0, thr = 0.0;
     if (lambda.imag() == 0.0) {
       Eigen::MatrixXd M(n, n + m);
       M << A - lambda.real() * Eigen::MatrixXd::Identity(n, n), B;
+      thr = 1e-9 * M.norm();
       smin = smallest_singular_value_unless_above(M, thr);
     } else {
       Eigen::MatrixXcd M(n, n + m);
       M << A.cast<std::complex<double>>() - lambda * Eigen::MatrixXcd::Identity(n, n), B.cast<std::complex<double>>();
+      thr = 1e-9 * M.norm();
       smin = smallest_singular_value_unless_above(M, thr);
     }
     if (smin <= thr) {

@@ -21,6 +21,7 @@
 //    PBH singular value computed by hand.
 #include "aero/eigen_dense.h"
 
+#include "control/discretize.h"
 #include "control/riccati.h"
 
 #include <gtest/gtest.h>
@@ -259,6 +260,34 @@ TEST(RiccatiRecursion, LongHorizonConvergesToDare) {
   EXPECT_LT((rec.K[0] - K).norm(), 1e-10 * K.norm());
   // Near the end of the horizon the gains are far from steady state.
   EXPECT_GT((rec.K[399] - K).norm(), 1e-3 * K.norm());
+}
+
+// The stabilizability test is scale-free. Two of its old false alarms
+// (an external review): the F-4C's ZOH model at 1 kHz, where A_d - I and B_d
+// shrink with dt (it was "not stabilizable": eigenvalue 1, PBH 9e-10 against
+// a floor of 1e-9), and the same continuous plant with time in kiloseconds,
+// A' = A / c, B' = B / c, whose CARE solution is X' = c X with the same gain
+// (multiply the CARE by c: Y = X' / c solves the original one) — closed forms.
+TEST(Riccati, StabilizabilityDoesNotDependOnTheSampleRateOrTheTimeUnit) {
+  const aero::LinearModel& m = test_f4c::f4c().full;
+  const Eigen::Index n = m.A.rows(), nu = m.B.cols();
+  MatrixXd R = MatrixXd::Identity(nu, nu);
+  for (std::size_t j = 0; j < m.inputs.size(); ++j)
+    if (m.inputs[j] == "thrust") R(static_cast<Eigen::Index>(j), static_cast<Eigen::Index>(j)) = 1e-8;
+  const MatrixXd Q = MatrixXd::Identity(n, n);
+  for (const double dt : {1e-2, 1e-3, 2e-4}) {
+    const control::ZohMatrices d = control::zoh_matrices(m.A, m.B, dt);
+    const auto s = control::solve_dare(d.Ad, d.Bd, Q * dt, R * dt);
+    const MatrixXd K = (R * dt + d.Bd.transpose() * s.X * d.Bd).ldlt().solve(d.Bd.transpose() * s.X * d.Ad);
+    const Eigen::VectorXcd z = (d.Ad - d.Bd * K).eigenvalues();
+    EXPECT_LT(z.cwiseAbs().maxCoeff(), 1.0) << "dt " << dt;
+  }
+  const double c = 1000.0;
+  const auto s1 = control::solve_care(m.A, m.B, Q, R);
+  const auto sc = control::solve_care(m.A / c, m.B / c, Q, R);
+  EXPECT_LT((sc.X - c * s1.X).norm(), 1e-8 * c * s1.X.norm());
+  const MatrixXd K1 = R.ldlt().solve(m.B.transpose() * s1.X), Kc = R.ldlt().solve((m.B / c).transpose() * sc.X);
+  EXPECT_LT((Kc - K1).norm(), 1e-8 * K1.norm());
 }
 
 TEST(RiccatiErrors, NotStabilizableIsRejected) {
