@@ -228,10 +228,15 @@ RootLocusRules root_locus_rules(const aero::Polynomial& numerator, const aero::P
   r.zeros = roots_or_empty(N);
   r.q = D.degree() - N.degree();
   const double pi = std::numbers::pi;
+  // Rules 4 and 5 hold for K N/Delta with monic N and Delta: the sign that
+  // decides between their K > 0 and K < 0 forms is that of K lead(N)/lead(Delta)
+  // (the thesis's theta/delta_e has lead(N) < 0: its K < 0 branch follows the
+  // K > 0 rules, asymptotes vertical through the centroid).
+  const bool rules_positive = positive_gain == (N.coefficients(0) / D.coefficients(0) > 0.0);
   if (r.q > 0) {
     r.centroid = (r.poles.sum().real() - (r.zeros.size() ? r.zeros.sum().real() : 0.0)) / r.q;
     for (int k = 0; k < r.q; ++k) {
-      double a = (positive_gain ? (2 * k + 1) : (2 * k)) * pi / r.q;
+      double a = (rules_positive ? (2 * k + 1) : (2 * k)) * pi / r.q;
       while (a > pi) a -= 2 * pi;
       r.asymptote_angles_rad.push_back(a);
     }
@@ -245,10 +250,10 @@ RootLocusRules root_locus_rules(const aero::Polynomial& numerator, const aero::P
   for (Eigen::Index i = 0; i < r.zeros.size(); ++i)
     if (is_real(r.zeros(i))) crit.push_back(r.zeros(i).real());
   std::sort(crit.begin(), crit.end(), std::greater<>());
-  const int want = positive_gain ? 1 : 0;
+  const int want = rules_positive ? 1 : 0;
   std::vector<RealInterval> segs;
-  if (!positive_gain && !crit.empty()) segs.push_back({crit.front(), std::numeric_limits<double>::infinity()});
-  if (!positive_gain && crit.empty())
+  if (!rules_positive && !crit.empty()) segs.push_back({crit.front(), std::numeric_limits<double>::infinity()});
+  if (!rules_positive && crit.empty())
     segs.push_back({-std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()});
   for (std::size_t k = 0; k < crit.size(); ++k) {
     const int right = static_cast<int>(k + 1);

@@ -95,6 +95,32 @@ TEST(RootLocusRules, NegativeGainComplementaryLocus) {
   EXPECT_NEAR(r.breakaway_points[0], -1.0 - 1.0 / std::sqrt(3.0), 1e-12);
 }
 
+// Rules 4 and 5 for leading coefficients of opposite sign, against brute force:
+// N = -(s + 1), Delta = s (s + 2). For K > 0 the closed loop s^2 + (2 - K) s - K
+// has a root in (0, inf) and one in [-2, -1] (K = 10: 9.099 and -1.099), so
+// the locus is [-2, -1] and [0, inf) with its asymptote at 0 deg; for K < 0
+// the textbook K > 0 picture: (-inf, -2] and [-1, 0], asymptote 180 deg.
+TEST(RootLocusRules, OppositeLeadingSignsSwapTheRulesForms) {
+  const Polynomial N{-1, -1}, D{1, 2, 0};
+  for (const bool positive : {true, false}) {
+    const control::RootLocusRules r = control::root_locus_rules(N, D, positive);
+    ASSERT_EQ(r.asymptote_angles_rad.size(), 1u);
+    EXPECT_NEAR(r.asymptote_angles_rad[0], positive ? 0.0 : kPi, 1e-12);
+    ASSERT_EQ(r.real_axis_segments.size(), 2u);
+    for (double k = 0.05; k < 100; k *= 1.3) {
+      const Eigen::VectorXcd z = aero::roots(D + (positive ? k : -k) * N);
+      for (Eigen::Index i = 0; i < z.size(); ++i) {
+        if (std::abs(z(i).imag()) > 1e-9) continue;
+        bool on = false;
+        for (const auto& seg : r.real_axis_segments) on = on || (z(i).real() >= seg.left - 1e-9 && z(i).real() <= seg.right + 1e-9);
+        EXPECT_TRUE(on) << "K = " << (positive ? k : -k) << ": real root " << z(i).real() << " off the rules' segments";
+      }
+    }
+  }
+  const Eigen::VectorXcd at10 = aero::roots(D + 10.0 * N);
+  EXPECT_NEAR(std::max(at10(0).real(), at10(1).real()), 4.0 + std::sqrt(26.0), 1e-9);  // (K-2 + sqrt((K-2)^2+4K))/2
+}
+
 TEST(RootLocus, TextbookBranchesFollowTheRules) {
   const control::RootLocus rl = control::root_locus(kN, kDelta, 0.0, 20.0);
   const control::RootLocusRules rules = control::root_locus_rules(kN, kDelta);
@@ -213,10 +239,18 @@ TEST(RootLocus, ThesisF4CPitchLocusRulesHold) {
   const control::RootLocusRules r = control::root_locus_rules(rl.numerator, rl.denominator, false);
   EXPECT_EQ(r.branches, 4);
   EXPECT_EQ(r.q, 2);
-  // rule 4 for K < 0: angles 0 and 180 deg (the real axis)
+  // rule 4: K < 0 with lead(N) < 0 (M_de < 0) is K lead(N) > 0, the K > 0 form:
+  // +-90 deg, vertical through the centroid (it asserted 0 and 180 deg before:
+  // the closed loop at K = -1e4 has -0.23 +- 221i, an external review).
+  ASSERT_LT(rl.numerator.coefficients(0), 0.0);
   ASSERT_EQ(r.asymptote_angles_rad.size(), 2u);
-  EXPECT_NEAR(r.asymptote_angles_rad[0], 0.0, 1e-12);
-  EXPECT_NEAR(r.asymptote_angles_rad[1], kPi, 1e-12);
+  EXPECT_NEAR(r.asymptote_angles_rad[0], -kPi / 2, 1e-12);
+  EXPECT_NEAR(r.asymptote_angles_rad[1], kPi / 2, 1e-12);
+  const Eigen::VectorXcd far = aero::roots(rl.denominator + (-1e4) * rl.numerator);
+  for (Eigen::Index b = 0; b < far.size(); ++b) {
+    if (std::abs(far(b)) < 10) continue;  // the two near the zeros
+    EXPECT_NEAR(far(b).real(), r.centroid, 0.01 * std::abs(far(b))) << far(b);
+  }
   // At K = -1000 two poles are near the zeros of N (the short-term attitude zeros).
   for (Eigen::Index z = 0; z < r.zeros.size(); ++z) {
     double d = 1e9;
