@@ -26,23 +26,28 @@ FilterDiscretization discretize_filter(double mu_s, double d, double h_s, Filter
   const double s = -d / mu_s;
   const double q2 = (d * d - 1.0) / (mu_s * mu_s);
   const double x = q2 * h_s * h_s;  // (q h)^2, negative when underdamped
-  double c, S;
+  // Phi = e^{sh} (cosh(qh) I + sinh(qh)/q (A - s I)); ec = e^{sh} cosh(qh), eS = e^{sh} sinh(qh)/q.
+  double ec, eS;
   if (std::abs(x) < 1e-4) {
     // Series of cosh(qh) and sinh(qh)/q in x = (qh)^2: relative error < x^4/9!.
-    c = 1.0 + x / 2.0 + x * x / 24.0 + x * x * x / 720.0;
-    S = h_s * (1.0 + x / 6.0 + x * x / 120.0 + x * x * x / 5040.0);
+    const double e = std::exp(s * h_s);
+    ec = e * (1.0 + x / 2.0 + x * x / 24.0 + x * x * x / 720.0);
+    eS = e * h_s * (1.0 + x / 6.0 + x * x / 120.0 + x * x * x / 5040.0);
   } else if (x > 0.0) {
+    // Overdamped: in the two real exponents (s +- q) h <= 0, never e^{sh} cosh(qh)
+    // as two factors, which is 0 * inf once qh > ~710 (a stiff filter over a long
+    // step: mu 0.05 s, d 50, h 1 s gave NaN).
     const double q = std::sqrt(q2);
-    c = std::cosh(q * h_s);
-    S = std::sinh(q * h_s) / q;
+    const double slow = std::exp((s + q) * h_s), ratio = std::exp(-2.0 * q * h_s);  // e^{(s-q)h} / e^{(s+q)h}
+    ec = 0.5 * slow * (1.0 + ratio);
+    eS = -0.5 * slow * std::expm1(-2.0 * q * h_s) / q;
   } else {
-    const double wd = std::sqrt(-q2);
-    c = std::cos(wd * h_s);
-    S = std::sin(wd * h_s) / wd;
+    const double wd = std::sqrt(-q2), e = std::exp(s * h_s);
+    ec = e * std::cos(wd * h_s);
+    eS = e * std::sin(wd * h_s) / wd;
   }
-  const double e = std::exp(s * h_s);
   FilterDiscretization D;
-  D.Phi = e * (c * Eigen::Matrix2d::Identity() + S * (A - s * Eigen::Matrix2d::Identity()));
+  D.Phi = ec * Eigen::Matrix2d::Identity() + eS * (A - s * Eigen::Matrix2d::Identity());
   const Eigen::Vector2d e1(1.0, 0.0);
   D.G0 = (Eigen::Matrix2d::Identity() - D.Phi) * e1;
   D.G1.setZero();

@@ -28,6 +28,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <tuple>
 #include <complex>
 #include <random>
 #include <stdexcept>
@@ -59,6 +60,31 @@ TEST(LocalizationFilter, PhiEqualsTheMatrixExponential) {
       }
       G *= h / (3 * n);
       EXPECT_LT((D.G0 - G).norm(), 1e-10 * std::max(1.0, G.norm()));
+    }
+  }
+}
+
+// A stiff, overdamped filter over a long step (q h > 710): Phi finite and equal
+// to Sylvester's formula on the real eigenvalues l1 > l2 of A,
+//   e^{Ah} = (e^{l1 h} (A - l2 I) - e^{l2 h} (A - l1 I)) / (l1 - l2),
+// where e^{l2 h} underflows to 0 harmlessly. e^{sh} cosh(qh) as two factors
+// was 0 * inf: NaN in Phi, G0, G1 and every estimate (an external review).
+TEST(LocalizationFilter, AStiffOverdampedFilterOverALongStepStaysFinite) {
+  for (const auto& [mu, d, h] : {std::tuple{0.05, 50.0, 1.0}, std::tuple{0.01, 10.0, 1.0}, std::tuple{0.5, 3.3, 120.0}}) {
+    Eigen::Matrix2d A;
+    A << 0, 1, -1 / (mu * mu), -2 * d / mu;
+    const double r = std::sqrt(d * d - 1), l1 = (-d + r) / mu, l2 = (-d - r) / mu;
+    const Eigen::Matrix2d I = Eigen::Matrix2d::Identity();
+    const Eigen::Matrix2d expected = (std::exp(l1 * h) * (A - l2 * I) - std::exp(l2 * h) * (A - l1 * I)) / (l1 - l2);
+    for (const FilterHold hold : {FilterHold::Zero, FilterHold::Linear}) {
+      const auto D = control::localization::discretize_filter(mu, d, h, hold);
+      ASSERT_TRUE(D.Phi.allFinite() && D.G0.allFinite() && D.G1.allFinite()) << "mu " << mu << " d " << d << " h " << h;
+      EXPECT_LT((D.Phi - expected).norm(), 1e-12 * std::max(1.0, expected.norm())) << "mu " << mu << " d " << d;
+      control::localization::DifferentiatingFilter f(mu, d, h, hold);
+      f.reset(0.0);
+      f.step(1.0);
+      const auto e = f.step(1.0);
+      EXPECT_TRUE(std::isfinite(e.x) && std::isfinite(e.x_dot));
     }
   }
 }
