@@ -55,6 +55,27 @@ Eigen::MatrixXd gain_matrix(const Eigen::MatrixXd& B, const Eigen::MatrixXd& R) 
   throw std::runtime_error(std::string(who) + ": " + what);
 }
 
+// The Hamiltonian [A -G; -Q -A^T] (and the symplectic pencil of the DARE)
+// couple the state weight and the control's G = B R^-1 B^T through their
+// product: X ~ sqrt(|Q| / |G|) and the closed loop moves by ~ sqrt(|Q| |G|).
+// Beyond 1e+-150 the solvers' products overflow a double, or the closed loop
+// is within rounding of the open loop (q = 1e300 gave "relative residual nan";
+// r = 1e300 on an integrator blamed the unit circle). Real problems are many
+// decades inside (the F-4C's 12 states with a thrust weight 1e-8 N^-2: ~1e3).
+void check_weight_range(const char* who, const Eigen::MatrixXd& Q, const Eigen::MatrixXd& G) {
+  // largest entries (within n of the norms); a norm's sum of squares underflows at 1e-300
+  const double q = Q.cwiseAbs().maxCoeff(), g = G.cwiseAbs().maxCoeff();
+  if (q == 0.0 || g == 0.0) return;
+  const double product = q * g;
+  if (product > 1e150 || product < 1e-150) {
+    std::ostringstream m;
+    m << "max|Q| max|B R^-1 B^T| = " << product << " (max|Q| = " << q << ", max|B R^-1 B^T| = " << g
+      << "): the weights span too many orders of magnitude for double precision; only the ratio of Q to R "
+         "sets the gain, so scale them toward each other (or choose other units for the states and inputs)";
+    throw std::invalid_argument(std::string(who) + ": " + m.str());
+  }
+}
+
 // In-place inverse of the square M by Gauss-Jordan elimination with partial (row)
 // pivoting (Higham, "Accuracy and Stability of Numerical Algorithms", 2nd ed.,
 // 14.4: same pivots as LU with partial pivoting, forward error of the same
@@ -170,6 +191,7 @@ RiccatiSolution solve_care(const Eigen::MatrixXd& A_in, const Eigen::MatrixXd& B
   const Eigen::MatrixXd Q = symmetrized(Q_in), R = symmetrized(R_in);
   const Eigen::Index n = A.rows();
   const Eigen::MatrixXd G = symmetrized(gain_matrix(B, R));
+  check_weight_range(who, Q, G);
 
   Eigen::MatrixXd Z(2 * n, 2 * n);
   Z << A, -G, -Q, -A.transpose();
@@ -268,6 +290,7 @@ RiccatiSolution solve_dare(const Eigen::MatrixXd& A_in, const Eigen::MatrixXd& B
   const Eigen::Index n = A_in.rows();
   const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(n, n);
   const Eigen::MatrixXd G0 = symmetrized(gain_matrix(B, R));
+  check_weight_range(who, Q, G0);
 
   Eigen::MatrixXd Ak = A_in, Gk = G0, Hk = Q;
   RiccatiSolution sol;

@@ -58,6 +58,9 @@ control::LqrResult solve(const LqrSystem& s, const std::optional<double>& dt_s) 
              s.plant.field == "subsystem" ? "this subsystem has an uncontrollable unstable mode; choose another"
                                           : "make every unstable mode of A reachable through B");
     }
+    if (why.find("orders of magnitude") != std::string::npos) {
+      s.fail(s.q, why + where, "scale Q and R toward each other: only their ratio sets the gain");
+    }
     s.fail(s.q, "no stabilizing Riccati solution" + where + ": " + why,
            "weigh in Q every state whose open-loop mode lies on the imaginary axis (unit circle), e.g. integrators");
   }

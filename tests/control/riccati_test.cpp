@@ -290,6 +290,28 @@ TEST(Riccati, StabilizabilityDoesNotDependOnTheSampleRateOrTheTimeUnit) {
   EXPECT_LT((Kc - K1).norm(), 1e-8 * K1.norm());
 }
 
+// Weights 1e300 apart: a clear error naming the range (it was "relative
+// residual nan" for the CARE, and "an unobservable mode on the unit circle" for
+// a DARE whose closed loop is within rounding of the open loop). Weights 1e60
+// apart still solve: the scalar CARE's closed form x = (a + sqrt(a^2 + b^2 q / r)) r / b^2.
+TEST(RiccatiErrors, WeightsBeyondDoublePrecisionsRangeAreNamed) {
+  const MatrixXd one = riccati_scalar(1.0);
+  for (const auto& [q, r] : {std::pair{1e300, 1.0}, std::pair{1.0, 1e-300}, std::pair{1.0, 1e300}}) {
+    for (const bool discrete : {false, true}) {
+      const std::string msg = riccati_message_of([&] {
+        if (discrete) {
+          control::solve_dare(one, one, riccati_scalar(q), riccati_scalar(r));
+        } else {
+          control::solve_care(one, one, riccati_scalar(q), riccati_scalar(r));
+        }
+      });
+      EXPECT_NE(msg.find("orders of magnitude"), std::string::npos) << "q " << q << " r " << r << ": " << msg;
+    }
+  }
+  const auto s = control::solve_care(one, one, riccati_scalar(1e60), one);
+  EXPECT_NEAR(s.X(0, 0), 1.0 + std::sqrt(1.0 + 1e60), 1e-12 * 1e30);
+}
+
 TEST(RiccatiErrors, NotStabilizableIsRejected) {
   MatrixXd A(2, 2), B(2, 1);
   A << 1, 0, 0, -1;  // the unstable mode 1 is not reached by B
