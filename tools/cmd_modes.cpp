@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <sstream>
 #include <cmath>
 #include <iomanip>
 #include <memory>
@@ -152,6 +153,17 @@ aero::LinearModel close_subsystem_loops(const aero::LinearModel& m, const std::v
   if (mine.empty()) return m;
   const control::StateSpace cl =
       control::close_loops(control::make_state_space(m.A, m.B, m.states, m.inputs), mine);
+  // An eigenvalue solver's absolute error is ~ eps |A|: with loop gains that
+  // make |A_cl| 1e8 times |A| the slow modes (phugoid, spiral) are lost in it
+  // (theta:delta_e:1e300 printed four zero eigenvalues).
+  const double open_norm = m.A.norm(), closed_norm = cl.A.norm();
+  if (!cl.A.allFinite() || closed_norm > 1e8 * std::max(open_norm, 1e-300)) {
+    std::ostringstream why;
+    why << "--feedback: the loop gains make the closed-loop matrix " << closed_norm / std::max(open_norm, 1e-300)
+        << " times the open loop's (|A_cl| = " << closed_norm << ", |A| = " << open_norm
+        << "): its eigenvalues cannot be resolved in double precision; use gains of physical size";
+    throw std::invalid_argument(why.str());
+  }
   aero::LinearModel out = m;
   out.A = cl.A;
   out.B = cl.B;
@@ -183,7 +195,16 @@ Command add_modes_command(CLI::App& app) {
       ->check(CLI::IsMember({"A", "B", "C"}));
   return [o, x](std::ostream& out) {
     std::vector<control::SingleLoop> loops;
-    for (const auto& f : x->feedback) loops.push_back(parse_feedback(f));
+    for (const auto& f : x->feedback) {
+      loops.push_back(parse_feedback(f));
+      for (size_t i = 0; i + 1 < loops.size(); ++i) {
+        if (loops[i].measured == loops.back().measured && loops[i].input == loops.back().input) {
+          throw std::invalid_argument("--feedback " + loops.back().measured + ":" + loops.back().input +
+                                      " is given twice (their gains would add up); give one gain per signal and "
+                                      "input");
+        }
+      }
+    }
     // The textbook form is built from the derivatives at the file's reference
     // condition; a trim option would be silently ignored (checked before the trim).
     if (x->form == "classical" &&

@@ -97,6 +97,13 @@ TEST(ModesFeedbackCli, BadLoopsAreOneLineErrors) {
   expect_error({"modes", kF4c, "--feedback", "theta:delta_e:abc"}, "not a finite number");
   expect_error({"modes", kF4c, "--feedback", "phi:delta_e:1"}, "both be longitudinal");
   expect_error({"modes", kF4c, "--class", "V"}, "--class");
+  // a loop given twice would add its gains silently
+  expect_error({"modes", kF4c, "--feedback", "theta:delta_e:-0.1", "--feedback", "theta:delta_e:-0.1"}, "given twice");
+  // gains beyond what double precision resolves: it printed four zero eigenvalues
+  expect_error({"modes", kF4c, "--feedback", "theta:delta_e:1e300"}, "cannot be resolved in double precision");
+  expect_error({"modes", kF4c, "--feedback", "theta:delta_e:1e12"}, "cannot be resolved in double precision");
+  // a large but resolvable gain still works (|A_cl| / |A| ~ 30 here: M_de ~ -4.9 per rad)
+  EXPECT_EQ(run_cli_in_process({"modes", kF4c, "--feedback", "theta:delta_e:-1000"}).status, 0);
 }
 
 }  // namespace
