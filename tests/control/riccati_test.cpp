@@ -296,7 +296,8 @@ TEST(Riccati, StabilizabilityDoesNotDependOnTheSampleRateOrTheTimeUnit) {
 // apart still solve: the scalar CARE's closed form x = (a + sqrt(a^2 + b^2 q / r)) r / b^2.
 TEST(RiccatiErrors, WeightsBeyondDoublePrecisionsRangeAreNamed) {
   const MatrixXd one = riccati_scalar(1.0);
-  for (const auto& [q, r] : {std::pair{1e300, 1.0}, std::pair{1.0, 1e-300}, std::pair{1.0, 1e300}}) {
+  for (const auto& qr : {std::pair{1e300, 1.0}, std::pair{1.0, 1e-300}, std::pair{1.0, 1e300}}) {
+    const double q = qr.first, r = qr.second;  // not a structured binding: clang 14 cannot capture one
     for (const bool discrete : {false, true}) {
       const std::string msg = riccati_message_of([&] {
         if (discrete) {
