@@ -144,6 +144,33 @@ int AeroWorld::attach_aircraft(btRigidBody& body, const Eigen::Quaterniond& q_BP
   return attach(std::move(a));
 }
 
+int AeroWorld::attach_aircraft(btRigidBody& body, const aero::MassProperties& mass,
+                               std::shared_ptr<WrenchProvider> provider, const AircraftOptions& options) {
+  guard_not_stepping("attach_aircraft");
+  const PrincipalAxes axes = principal_axes(mass);  // throws for bad mass properties
+  const double inv_mass = body.getInvMass();
+  const auto off = [](double have, double want) { return !(std::abs(have - want) <= 1e-9 * std::abs(want)); };
+  if (off(inv_mass, 1.0 / mass.mass_kg)) {
+    std::ostringstream m;
+    m << "AeroWorld::attach_aircraft: the body's mass " << (inv_mass > 0 ? 1.0 / inv_mass : 0.0)
+      << " kg is not the aircraft's " << mass.mass_kg
+      << " kg (the wrench is computed for the aircraft, Bullet divides by the body's)";
+    throw std::invalid_argument(m.str());
+  }
+  const btVector3 I_body = body.getLocalInertia();
+  for (int i = 0; i < 3; ++i) {
+    if (off(I_body[i], axes.I_P_kg_m2(i))) {
+      std::ostringstream m;
+      m << "AeroWorld::attach_aircraft: the body's principal inertia (" << I_body.x() << ", " << I_body.y() << ", "
+        << I_body.z() << ") kg m^2 is not the aircraft's (" << axes.I_P_kg_m2.x() << ", " << axes.I_P_kg_m2.y()
+        << ", " << axes.I_P_kg_m2.z() << ") in principal axes P (plugin/principal_axes.h: build the body with "
+        << "bullet_local_inertia(principal_axes(mass)))";
+      throw std::invalid_argument(m.str());
+    }
+  }
+  return attach_aircraft(body, axes.q_BP, std::move(provider), options);
+}
+
 int AeroWorld::attach(Aircraft a) {
   btRigidBody& b = *a.body;
   b.setFlags((b.getFlags() & ~kGyroBits) | gyro_flag(a.options.gyroscopic) | BT_DISABLE_WORLD_GRAVITY);
@@ -216,7 +243,12 @@ void AeroWorld::detach(Aircraft& a) {
   btRigidBody& b = *a.body;
   b.setFlags(a.saved_flags);
   b.setGravity((a.saved_flags & BT_DISABLE_WORLD_GRAVITY) ? a.saved_gravity : world_.getGravity());
-  b.forceActivationState(a.saved_activation);
+  // The saved state unless it was sleep: a body parked asleep, then flown, would
+  // be put back to sleep in mid-air, and Bullet would freeze it there.
+  const int saved = a.saved_activation;
+  const bool was_asleep = saved == ISLAND_SLEEPING || saved == WANTS_DEACTIVATION;
+  b.forceActivationState(was_asleep ? ACTIVE_TAG : saved);
+  b.activate(true);  // also restarts the deactivation timer
 }
 
 void AeroWorld::remove_aircraft(int id) {

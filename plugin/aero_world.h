@@ -165,7 +165,16 @@ class AeroWorld {
   /// (DISABLE_DEACTIVATION), restoring them on removal; options.shape is unused.
   /// The body need not be in the world yet. Throws std::invalid_argument for a
   /// static/kinematic body, a body already attached, or a null provider.
+  /// The body's mass and inertia are taken as given: they must be the
+  /// aircraft's (its provider computes the wrench for the aircraft, Bullet
+  /// divides by the body's). The overload below checks them.
   int attach_aircraft(btRigidBody& body, const Eigen::Quaterniond& q_BP,
+                      std::shared_ptr<WrenchProvider> provider, const AircraftOptions& options = {});
+
+  /// attach_aircraft with q_BP from principal_axes(mass), after checking the
+  /// body against `mass`: its mass and its local (principal) inertia equal
+  /// mass_kg and I_P to 1e-9 relative, else std::invalid_argument naming both.
+  int attach_aircraft(btRigidBody& body, const aero::MassProperties& mass,
                       std::shared_ptr<WrenchProvider> provider, const AircraftOptions& options = {});
 
   /// Removes aircraft `id`: an owned body is taken out of the world (unless
@@ -231,8 +240,8 @@ class AeroWorld {
     struct Slot {
       Hot* hot = nullptr;
       size_t rank = 0;      // hot == &hot_[rank]
-      BodyState x;          // the state the provider began the substep with
-      Eigen::Matrix3d R_UB;  // for the force's rotation to U
+      Eigen::Matrix3d R_UB;  // for the force's rotation to U (the state itself is read again on the rare
+                             // path that needs it, finish_batched: fewer cache lines per aircraft)
     };
     aero::WrenchBatch batch;
     std::array<Slot, aero::WrenchBatch::kLanes> slots;

@@ -60,7 +60,18 @@ void AeroWorld::pre_tick(btDynamicsWorld* world, btScalar dt) {
   AeroWorld* self = detail::find_aero_world(world);
   if (!self) return;
   self->on_pre_tick(dt);
-  if (self->chained_) self->chained_(world, dt);
+  if (!self->chained_) return;
+  // Still inside the step for the user's chained callback: adding or removing
+  // an aircraft there (guard_not_stepping) would give it a substep without
+  // gravity and wrench, or delete a body in the middle of Bullet's substep.
+  self->in_step_ = true;
+  try {
+    self->chained_(world, dt);
+  } catch (...) {
+    self->in_step_ = false;
+    throw;
+  }
+  self->in_step_ = false;
 }
 
 // Batched wrenches are applied after later aircraft have begun their
@@ -161,7 +172,13 @@ void AeroWorld::finish_batch(PendingBatch& p) {
       continue;
     }
     try {
-      apply(s.rank, s.R_UB, s.hot->provider->finish_batched(p.batch, i, s.x));
+      // The state the provider began the substep with, read again (the body has
+      // not moved since): kept per slot it cost cache lines on every aircraft.
+      const Hot& a = *s.hot;
+      const Eigen::Matrix3d* R_BP = a.principal < 0 ? nullptr : &R_BP_[static_cast<size_t>(a.principal)];
+      Eigen::Matrix3d R_UB;
+      detail::read_state(frame_, *a.body, R_BP, single_x_, R_UB);
+      apply(s.rank, s.R_UB, a.provider->finish_batched(p.batch, i, single_x_));
     } catch (const std::exception& e) {
       fail_threw(s.rank, &e);
     } catch (...) {
@@ -208,7 +225,7 @@ void AeroWorld::on_pre_tick(btScalar dt) noexcept {
     if (!status_.ok) continue;
     PendingBatch* p = a.group >= 0 ? &batches_[static_cast<size_t>(a.group)] : nullptr;
     PendingBatch::Slot* slot = p ? &p->slots[static_cast<size_t>(p->batch.n)] : nullptr;
-    BodyState& x = slot ? slot->x : single_x_;  // a batched aircraft's state is read into its slot
+    BodyState& x = single_x_;  // the pass's scratch: a provider copies what it keeps (begin_batched)
     Eigen::Matrix3d& R_UB = slot ? slot->R_UB : single_R_UB_;
     try {
       const Eigen::Matrix3d* R_BP = a.principal < 0 ? nullptr : &R_BP_[static_cast<size_t>(a.principal)];
