@@ -209,8 +209,21 @@ HorizonFit fit_horizon(const cv::Mat& bgr, const Intrinsics& k, const HorizonSet
   std::mt19937 rng(settings.seed);
   std::uniform_int_distribution<size_t> pick(0, pts.size() - 1);
   const double min_sep2 = 0.01 * (s.cols * s.cols + s.rows * s.rows);  // pairs >= 10% of the diagonal apart
-  std::vector<float> xs(pts.size()), ys(pts.size());  // structure of arrays: the count below vectorizes
-  for (size_t i = 0; i < pts.size(); ++i) xs[i] = pts[i].x, ys[i] = pts[i].y;
+  // Candidate lines are scored on an even subsample of at most kScoreSample
+  // points (the counts' ratio between two lines is kept) so that many draws
+  // stay cheap, and drawn until the adaptive RANSAC bound is met (Hartley &
+  // Zisserman, 2nd ed., algorithm 4.5): N = log(1 - p) / log(1 - w^2) draws
+  // give confidence p of one all-inlier pair at the best line's inlier share w.
+  // Marker edges can outnumber the horizon's crossings 8 to 1 (w ~ 0.12: ~320
+  // draws at p = 0.999; a fixed 64 missed the horizon in about half the frames
+  // of the vision scenarios, an external review).
+  constexpr size_t kScoreSample = 512;
+  constexpr double kConfidence = 0.999;
+  const size_t stride = (pts.size() + kScoreSample - 1) / kScoreSample;
+  std::vector<float> xs, ys;  // structure of arrays: the count below vectorizes
+  xs.reserve(kScoreSample);
+  ys.reserve(kScoreSample);
+  for (size_t i = 0; i < pts.size(); i += stride) xs.push_back(pts[i].x), ys.push_back(pts[i].y);
   // float arithmetic (the distances' rounding, ~1e-4 px, moves no point across ransac_tol_px in practice)
   const auto count_inliers = [&](const Line& l) {
     const float nx = static_cast<float>(l.n.x()), ny = static_cast<float>(l.n.y()), c = static_cast<float>(l.c);
@@ -223,7 +236,8 @@ HorizonFit fit_horizon(const cv::Mat& bgr, const Intrinsics& k, const HorizonSet
   };
   Line best;
   int best_count = -1;
-  for (int it = 0; it < settings.ransac_iterations; ++it) {
+  double needed = settings.ransac_iterations;
+  for (int it = 0; it < settings.ransac_iterations && it < needed; ++it) {
     const cv::Point2f a = pts[pick(rng)], b = pts[pick(rng)];
     const Eigen::Vector2d d(b.x - a.x, b.y - a.y);
     if (d.squaredNorm() < min_sep2) continue;
@@ -234,6 +248,12 @@ HorizonFit fit_horizon(const cv::Mat& bgr, const Intrinsics& k, const HorizonSet
     if (count > best_count) {
       best_count = count;
       best = l;
+      const double w = static_cast<double>(count) / static_cast<double>(xs.size());
+      if (w >= 1.0) {
+        needed = 1.0;
+      } else if (w > 0.0) {  // w = 0: no bound yet (log(1) = 0)
+        needed = std::log(1.0 - kConfidence) / std::log(1.0 - w * w);
+      }
     }
   }
   std::vector<cv::Point2f> in;

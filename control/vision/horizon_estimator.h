@@ -14,7 +14,10 @@
 // 3. Boundary points: every crossing of t between neighbouring pixels along each
 //    row and each column, placed with sub-pixel linear interpolation of s.
 // 4. Robust line fit: RANSAC (Fischler & Bolles, CACM 24(6), 1981) on point pairs
-//    with inlier distance ransac_tol_px, then least squares on the inliers
+//    with inlier distance ransac_tol_px, drawn until the adaptive bound of
+//    confidence 0.999 (Hartley & Zisserman, algorithm 4.5; at most
+//    ransac_iterations) with candidates scored on <= 512 of the points (marker
+//    edges can outnumber the horizon's points 8 to 1), then least squares on the inliers
 //    (cv::fitLine, DIST_L2, the total-least-squares line), oriented so that
 //    l . [u v 1] > 0 on the ground side (l0^2 + l1^2 = 1: signed pixel distance,
 //    the convention of horizon_line() in pinhole_camera.h).
@@ -54,7 +57,7 @@ struct HorizonSettings {
   int blur_px = 1;                    ///< box blur side (odd, >= 1; 1: none: the tests' noise needs none, and it costs 1/3 of the time)
   double min_class_fraction = 0.005;  ///< of the pixels, for sky and for ground
   int min_points = 20;                ///< boundary points needed
-  int ransac_iterations = 64;
+  int ransac_iterations = 2000;       ///< the most pair draws (adaptive: fewer once a line explains most points)
   double ransac_tol_px = 2.0;
   double min_coverage = 0.5;          ///< inliers per pixel of the line's chord in the image
   double max_rms_px = 1.5;            ///< inlier RMS distance to the fitted line
