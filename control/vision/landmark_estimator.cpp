@@ -1,7 +1,9 @@
 #include "control/vision/landmark_estimator.h"
 
 #include <Eigen/Cholesky>
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <opencv2/aruco.hpp>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core/eigen.hpp>
@@ -11,6 +13,7 @@
 #include <string>
 
 #include "aero/rotation.h"
+#include "control/vision/planar_pose.h"
 
 namespace vision {
 
@@ -88,12 +91,11 @@ std::vector<MarkerDetection> LandmarkEstimator::detect(const cv::Mat& bgr) const
   return out;
 }
 
+
 AttitudeEstimate LandmarkEstimator::estimate_from_detections(const std::vector<MarkerDetection>& detections) const {
   AttitudeEstimate e;
-  std::vector<cv::Point3d> obj;
-  std::vector<cv::Point2d> img;
-  Eigen::Vector3d ref = Eigen::Vector3d::Zero();
   std::vector<Eigen::Vector3d> obj_N;
+  std::vector<cv::Point2d> img;
   for (const auto& d : detections) {
     const GroundMarker* m = nullptr;
     for (const auto& g : markers_)
@@ -103,44 +105,59 @@ AttitudeEstimate LandmarkEstimator::estimate_from_detections(const std::vector<M
     for (int c = 0; c < 4; ++c) {
       obj_N.push_back(c_N[c]);
       img.emplace_back(d.corners_px[c].x(), d.corners_px[c].y());
-      ref += c_N[c];
     }
   }
-  const int n_markers = static_cast<int>(obj_N.size() / 4);
-  if (n_markers < settings_.min_markers) {
-    e.status = std::to_string(n_markers) + " markers < " + std::to_string(settings_.min_markers) + " needed";
+  const int n_seen = static_cast<int>(obj_N.size() / 4);
+  if (n_seen < settings_.min_markers) {
+    e.status = std::to_string(n_seen) + " markers < " + std::to_string(settings_.min_markers) + " needed";
     return e;
   }
-  ref /= static_cast<double>(obj_N.size());
-  obj.reserve(obj_N.size());
-  for (const auto& p : obj_N) obj.emplace_back(p.x() - ref.x(), p.y() - ref.y(), p.z() - ref.z());
   cv::Mat K;
   cv::eigen2cv(k_.K(), K);  // declared in opencv2/core/eigen.hpp
-  cv::Mat rvec, tvec;
-  if (!cv::solvePnP(obj, img, K, cv::noArray(), rvec, tvec, false, cv::SOLVEPNP_IPPE)) {
+  // Which markers belong together: one false detection (ArUco reading a
+  // distant marker's id: 3900 px off, or a square around a real marker: 33 px)
+  // pulled the joint fit off the genuine ones and rejected the frame, or left
+  // a badly conditioned pose of two markers (an external review).
+  const std::vector<bool> keep = consistent_markers(obj_N, img, K, kOutlierFactor * settings_.max_reprojection_px);
+  int dropped = 0;
+  for (size_t m = keep.size(); m-- > 0;) {
+    if (keep[m]) continue;
+    obj_N.erase(obj_N.begin() + static_cast<long>(4 * m), obj_N.begin() + static_cast<long>(4 * m + 4));
+    img.erase(img.begin() + static_cast<long>(4 * m), img.begin() + static_cast<long>(4 * m + 4));
+    ++dropped;
+  }
+  Eigen::Vector3d ref = Eigen::Vector3d::Zero();
+  for (const auto& q : obj_N) ref += q;
+  ref /= static_cast<double>(obj_N.size());
+  std::vector<cv::Point3d> obj;
+  for (const auto& q : obj_N) obj.emplace_back(q.x() - ref.x(), q.y() - ref.y(), q.z() - ref.z());  // conditioning
+  const PlanarPose pose = fit_planar_pose(obj, img, K);
+  const int n_markers = static_cast<int>(obj_N.size() / 4);
+  if (!pose.ok) {
     e.status = "solvePnP failed";
     return e;
   }
-  cv::solvePnPRefineLM(obj, img, K, cv::noArray(), rvec, tvec);
-  std::vector<cv::Point2d> re;
-  cv::projectPoints(obj, rvec, tvec, K, cv::noArray(), re);
-  double ss = 0.0;
-  for (size_t i = 0; i < re.size(); ++i) {
-    const double dx = re[i].x - img[i].x, dy = re[i].y - img[i].y;
-    ss += dx * dx + dy * dy;
-  }
-  const double rms = std::sqrt(ss / static_cast<double>(re.size()));
+  const double rms = pose.rms_px;
   if (!(rms <= settings_.max_reprojection_px)) {
     e.status = "reprojection error too large: " + std::to_string(rms) + " px > " +
                std::to_string(settings_.max_reprojection_px);
     return e;
   }
+  // The planar ambiguity: a second pose that explains the corners within the
+  // same threshold leaves the attitude undetermined (one small or distant
+  // marker: a review saw roll -170 deg accepted at 0.46 px for a true 0.7 deg).
+  if (pose.alternative_rms_px <= settings_.max_reprojection_px) {
+    e.status = "ambiguous pose: the planar alternative reprojects within " +
+               std::to_string(pose.alternative_rms_px) + " px <= " + std::to_string(settings_.max_reprojection_px) +
+               " (" + std::to_string(n_markers) + " markers)";
+    return e;
+  }
   cv::Mat R_CN_cv;
-  cv::Rodrigues(rvec, R_CN_cv);
+  cv::Rodrigues(pose.rvec, R_CN_cv);
   Eigen::Matrix3d R_CN;
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c) R_CN(r, c) = R_CN_cv.at<double>(r, c);
-  const Eigen::Vector3d t_C(tvec.at<double>(0), tvec.at<double>(1), tvec.at<double>(2));
+  const Eigen::Vector3d t_C(pose.tvec.at<double>(0), pose.tvec.at<double>(1), pose.tvec.at<double>(2));
   const Eigen::Matrix3d R_NC = R_CN.transpose();
   const Eigen::Vector3d c_N = ref - R_NC * t_C;
   const Eigen::Matrix3d R_NB = R_NC * mount_.R_BC.transpose();
@@ -151,8 +168,9 @@ AttitudeEstimate LandmarkEstimator::estimate_from_detections(const std::vector<M
   e.psi_rad = eul.psi_rad;
   e.p_N_m = c_N - R_NB * mount_.r_B_m;
   e.quality = 1.0 - rms / settings_.max_reprojection_px;
-  e.status = "ok: landmarks, " + std::to_string(n_markers) + " markers, reprojection rms " + std::to_string(rms) +
-             " px";
+  e.status = "ok: landmarks, " + std::to_string(n_markers) + " markers" +
+             (dropped > 0 ? " (" + std::to_string(dropped) + " dropped as outliers)" : std::string()) +
+             ", reprojection rms " + std::to_string(rms) + " px";
   return e;
 }
 

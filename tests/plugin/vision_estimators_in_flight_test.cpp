@@ -7,7 +7,9 @@
 //
 // An external review found the horizon lost in 418 of the ~420 frames of
 // f4c_vision_bank_and_return.yaml's 10-deg bank: the markers' edges
-// outnumbered the horizon's points 8 to 1 and 64 RANSAC draws missed it.
+// outnumbered the horizon's points 8 to 1 and 64 RANSAC draws missed it; and
+// the markers' pose rejected 20-30 frames of each flight for one false
+// detection among good markers.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -85,6 +87,8 @@ TEST(VisionEstimatorsInFlight, TheHorizonIsFoundInNearlyEveryFrameOfTheBankAndRe
   ASSERT_GT(st.frames, 800);
   EXPECT_GE(st.horizon_valid, 0.98 * st.frames);  // measured 900 of 901 (482 before)
   EXPECT_LT(st.horizon_max_err_rad, 0.05 * kDeg);  // measured 0.0093 deg
+  // the markers: every frame (881 before the consensus over markers, false detections rejecting frames)
+  EXPECT_GE(st.landmarks_valid, 0.99 * st.frames);  // measured 901 of 901
 }
 
 TEST(VisionEstimatorsInFlight, TheHorizonIsFoundInEveryFrameOfTheAttitudeHold) {
@@ -92,6 +96,8 @@ TEST(VisionEstimatorsInFlight, TheHorizonIsFoundInEveryFrameOfTheAttitudeHold) {
   ASSERT_GT(st.frames, 800);
   EXPECT_GE(st.horizon_valid, 0.99 * st.frames);  // measured 901 of 901 (820 before, none in the first 0.8 s)
   EXPECT_LT(st.horizon_max_err_rad, 0.05 * kDeg);  // measured 0.018 deg
+  EXPECT_GE(st.landmarks_valid, 0.99 * st.frames);  // measured 901 of 901 (870 before)
+  EXPECT_LT(st.landmarks_max_err_rad, 1.0 * kDeg);  // measured 0.38 deg
 }
 
 }  // namespace

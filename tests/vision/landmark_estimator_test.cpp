@@ -83,6 +83,74 @@ TEST(LandmarkEstimator, ExactCornersGiveTheTruePose) {
       }
 }
 
+std::vector<vision::MarkerDetection> exact_detections(const std::vector<vision::GroundMarker>& markers,
+                                                      const vision::CameraPose& pose) {
+  std::vector<vision::MarkerDetection> det;
+  for (const auto& m : markers) {
+    vision::MarkerDetection d;
+    d.id = m.id;
+    const auto c = m.corners_N_m();
+    for (int i = 0; i < 4; ++i) d.corners_px[i] = *vision::project(kLandmarkCam, pose, c[i]);
+    det.push_back(d);
+  }
+  return det;
+}
+
+// A false detection among good ones: ArUco reads the id of a marker far away
+// (here: the fifth known marker, 2 km off) on another marker's square. The
+// joint fit was pulled off the genuine markers and the frame rejected (or,
+// dropping the worst-fitting marker in turn, the genuine ones went first:
+// an external review saw a 3900-px misread do both). The markers' consensus
+// keeps the four true ones and gives their exact pose (truth: the state).
+TEST(LandmarkEstimator, AFalseDetectionIsOutvotedByTheMarkersThatAgree) {
+  const auto mount = depressed_mount();
+  const Eigen::Vector3d p0(1200.0, -300.0, kGround - 100.0);
+  auto markers = markers_ahead(p0, 0.4);
+  vision::GroundMarker far = markers[0];
+  far.id = 33;
+  far.center_N_m += Eigen::Vector3d(2000.0, 0.0, 0.0);
+  markers.push_back(far);
+  const vision::LandmarkEstimator est(kLandmarkCam, mount, markers, kGround);
+  const auto s = state_at(0.1, 0.05, 0.4, p0);
+  std::vector<vision::MarkerDetection> det =
+      exact_detections({markers.begin(), markers.begin() + 4}, vision::camera_pose(s, mount));
+  vision::MarkerDetection wrong = det[2];  // marker 12's square read as id 33
+  wrong.id = 33;
+  det.erase(det.begin() + 2);
+  det.push_back(wrong);
+  const auto e = est.estimate_from_detections(det);
+  ASSERT_TRUE(e.attitude_valid) << e.status;
+  EXPECT_NE(e.status.find("1 dropped as outliers"), std::string::npos) << e.status;
+  EXPECT_NEAR(e.phi_rad, 0.1, 1e-7);
+  EXPECT_NEAR(e.theta_rad, 0.05, 1e-7);
+  EXPECT_LT(angle_error(e.psi_rad, 0.4), 1e-7);
+  EXPECT_LT((e.p_N_m - p0).norm(), 1e-5);
+}
+
+// The planar ambiguity: one small marker seen nearly face-on from far away has
+// two poses that reproject its corners alike (Collins & Bartoli 2014); a
+// single marker's estimate is valid only when the other pose does not fit
+// within max_reprojection_px. A review saw roll -170 deg accepted at 0.46 px.
+TEST(LandmarkEstimator, OneMarkerWhoseTwoPlanarPosesBothFitIsAmbiguous) {
+  vision::CameraMount down;  // looking straight down at the marker: the ambiguous view
+  down.R_BC = vision::CameraMount::forward_looking_depressed(90.0 * kDeg);
+  const Eigen::Vector3d p0(0.0, 0.0, kGround - 400.0);
+  vision::GroundMarker m;
+  m.id = 5;
+  m.center_N_m = {3.0, 2.0, kGround};
+  m.size_m = 4.0;  // ~5.5 px at 400 m
+  const vision::LandmarkEstimator est(kLandmarkCam, down, {m}, kGround);
+  const auto e = est.estimate_from_detections(exact_detections({m}, vision::camera_pose(state_at(0.02, 0.01, 0.3, p0), down)));
+  EXPECT_FALSE(e.attitude_valid) << e.status;
+  EXPECT_NE(e.status.find("ambiguous pose"), std::string::npos) << e.status;
+  // the same marker large and near is not ambiguous
+  m.size_m = 60.0;
+  const vision::LandmarkEstimator near(kLandmarkCam, down, {m}, kGround);
+  const auto s_near = state_at(0.02, 0.01, 0.3, Eigen::Vector3d(0, 0, kGround - 80.0));
+  const auto e2 = near.estimate_from_detections(exact_detections({m}, vision::camera_pose(s_near, down)));
+  EXPECT_TRUE(e2.attitude_valid) << e2.status;
+}
+
 TEST(LandmarkEstimator, RenderedMarkersGrid) {
   // Full chain: detection + sub-pixel corners on rendered images. The expected
   // precision: ArUco sub-pixel corners on a clean synthetic image are good to
