@@ -240,8 +240,8 @@ class AeroWorld {
     struct Slot {
       Hot* hot = nullptr;
       size_t rank = 0;      // hot == &hot_[rank]
-      Eigen::Matrix3d R_UB;  // for the force's rotation to U (the state itself is read again on the rare
-                             // path that needs it, finish_batched: fewer cache lines per aircraft)
+      BodyState x;          // the state the provider began the substep with
+      Eigen::Matrix3d R_UB;  // for the force's rotation to U
     };
     aero::WrenchBatch batch;
     std::array<Slot, aero::WrenchBatch::kLanes> slots;

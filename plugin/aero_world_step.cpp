@@ -172,13 +172,7 @@ void AeroWorld::finish_batch(PendingBatch& p) {
       continue;
     }
     try {
-      // The state the provider began the substep with, read again (the body has
-      // not moved since): kept per slot it cost cache lines on every aircraft.
-      const Hot& a = *s.hot;
-      const Eigen::Matrix3d* R_BP = a.principal < 0 ? nullptr : &R_BP_[static_cast<size_t>(a.principal)];
-      Eigen::Matrix3d R_UB;
-      detail::read_state(frame_, *a.body, R_BP, single_x_, R_UB);
-      apply(s.rank, s.R_UB, a.provider->finish_batched(p.batch, i, single_x_));
+      apply(s.rank, s.R_UB, s.hot->provider->finish_batched(p.batch, i, s.x));
     } catch (const std::exception& e) {
       fail_threw(s.rank, &e);
     } catch (...) {
@@ -225,7 +219,7 @@ void AeroWorld::on_pre_tick(btScalar dt) noexcept {
     if (!status_.ok) continue;
     PendingBatch* p = a.group >= 0 ? &batches_[static_cast<size_t>(a.group)] : nullptr;
     PendingBatch::Slot* slot = p ? &p->slots[static_cast<size_t>(p->batch.n)] : nullptr;
-    BodyState& x = single_x_;  // the pass's scratch: a provider copies what it keeps (begin_batched)
+    BodyState& x = slot ? slot->x : single_x_;  // a batched aircraft's state is read into its slot
     Eigen::Matrix3d& R_UB = slot ? slot->R_UB : single_R_UB_;
     try {
       const Eigen::Matrix3d* R_BP = a.principal < 0 ? nullptr : &R_BP_[static_cast<size_t>(a.principal)];
