@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "aero/aircraft.h"
+#include "aero/aircraft_loader.h"
 #include "plugin/principal_axes.h"
 
 namespace {
@@ -30,15 +31,8 @@ struct Zero final : plugin::WrenchProvider {
   plugin::Wrench wrench_B(double, double, const plugin::BodyState&) override { return {}; }
 };
 
-aero::MassProperties f4c_mass() {  // thesis data, kg and kg m^2
-  aero::MassProperties m;
-  m.mass_kg = 17000.0;
-  m.Ixx_kg_m2 = 33898.0;
-  m.Iyy_kg_m2 = 165669.0;
-  m.Izz_kg_m2 = 189496.0;
-  m.Ixz_kg_m2 = 2952.0;
-  return m;
-}
+// The F-4C's mass and inertia (Ixz != 0: principal axes differ from B).
+aero::MassProperties f4c_mass() { return aero::load_aircraft(AEROBULLET_SOURCE_DIR "/worlds/aircraft/f4c.yaml").mass; }
 
 std::unique_ptr<btRigidBody> body_of(double mass_kg, const btVector3& inertia, btCollisionShape& shape) {
   return std::make_unique<btRigidBody>(btRigidBody::btRigidBodyConstructionInfo(mass_kg, nullptr, &shape, inertia));

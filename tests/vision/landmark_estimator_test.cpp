@@ -52,6 +52,19 @@ std::vector<vision::GroundMarker> markers_ahead(const Eigen::Vector3d& p0, doubl
 
 double angle_error(double a, double b) { return std::abs(std::remainder(a - b, 2.0 * M_PI)); }
 
+std::vector<vision::MarkerDetection> exact_detections(const std::vector<vision::GroundMarker>& markers,
+                                                      const vision::CameraPose& pose) {
+  std::vector<vision::MarkerDetection> det;
+  for (const auto& m : markers) {
+    vision::MarkerDetection d;
+    d.id = m.id;
+    const auto c = m.corners_N_m();
+    for (int i = 0; i < 4; ++i) d.corners_px[i] = *vision::project(kLandmarkCam, pose, c[i]);
+    det.push_back(d);
+  }
+  return det;
+}
+
 TEST(LandmarkEstimator, ExactCornersGiveTheTruePose) {
   // Corners projected with pinhole_camera.h's project() (an independent model): the
   // PnP + frame algebra (R_NB = R_NC R_BC^T, p = c - R_NB r_B) returns the state to
@@ -64,16 +77,7 @@ TEST(LandmarkEstimator, ExactCornersGiveTheTruePose) {
         const auto markers = markers_ahead(p0, psi);
         const vision::LandmarkEstimator est(kLandmarkCam, mount, markers, kGround);
         const auto s = state_at(phi, theta, psi, p0);
-        const auto pose = vision::camera_pose(s, mount);
-        std::vector<vision::MarkerDetection> det;
-        for (const auto& m : markers) {
-          vision::MarkerDetection d;
-          d.id = m.id;
-          const auto c = m.corners_N_m();
-          for (int i = 0; i < 4; ++i) d.corners_px[i] = *vision::project(kLandmarkCam, pose, c[i]);
-          det.push_back(d);
-        }
-        const auto e = est.estimate_from_detections(det);
+        const auto e = est.estimate_from_detections(exact_detections(markers, vision::camera_pose(s, mount)));
         ASSERT_TRUE(e.attitude_valid && e.heading_valid && e.position_valid) << e.status;
         EXPECT_NEAR(e.phi_rad, phi, 1e-7);
         EXPECT_NEAR(e.theta_rad, theta, 1e-7);
@@ -81,19 +85,6 @@ TEST(LandmarkEstimator, ExactCornersGiveTheTruePose) {
         EXPECT_LT((e.p_N_m - p0).norm(), 1e-5);
         EXPECT_GT(e.quality, 0.99);
       }
-}
-
-std::vector<vision::MarkerDetection> exact_detections(const std::vector<vision::GroundMarker>& markers,
-                                                      const vision::CameraPose& pose) {
-  std::vector<vision::MarkerDetection> det;
-  for (const auto& m : markers) {
-    vision::MarkerDetection d;
-    d.id = m.id;
-    const auto c = m.corners_N_m();
-    for (int i = 0; i < 4; ++i) d.corners_px[i] = *vision::project(kLandmarkCam, pose, c[i]);
-    det.push_back(d);
-  }
-  return det;
 }
 
 // A false detection among good ones: ArUco reads the id of a marker far away
