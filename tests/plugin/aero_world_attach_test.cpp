@@ -19,6 +19,9 @@
 #include "aero/aircraft_loader.h"
 #include "plugin/principal_axes.h"
 
+// A named namespace around the anonymous one: in a unity build this file shares a
+// translation unit with the other plugin tests, whose helpers have the same names.
+namespace aero_world_attach_test {
 namespace {
 
 using plugin::AeroWorld;
@@ -144,3 +147,4 @@ TEST(AeroWorldAttach, AddingOrRemovingAircraftInTheChainedCallbackIsRefused) {
 }
 
 }  // namespace
+}  // namespace aero_world_attach_test

@@ -26,6 +26,9 @@
 #include "plugin/scenario_runner.h"
 #include "tests/test_constants.h"
 
+// A named namespace around the anonymous one: in a unity build this file shares a
+// translation unit with the other plugin tests, whose helpers have the same names.
+namespace vision_estimators_in_flight_test {
 namespace {
 
 struct FrameStats {
@@ -101,3 +104,4 @@ TEST(VisionEstimatorsInFlight, TheHorizonIsFoundInEveryFrameOfTheAttitudeHold) {
 }
 
 }  // namespace
+}  // namespace vision_estimators_in_flight_test
