@@ -131,8 +131,13 @@ AttitudeEstimate LandmarkEstimator::estimate_from_detections(const std::vector<M
   ref /= static_cast<double>(obj_N.size());
   std::vector<cv::Point3d> obj;
   for (const auto& q : obj_N) obj.emplace_back(q.x() - ref.x(), q.y() - ref.y(), q.z() - ref.z());  // conditioning
-  const PlanarPose pose = fit_planar_pose(obj, img, K);
   const int n_markers = static_cast<int>(obj_N.size() / 4);
+  if (n_markers < settings_.min_markers) {
+    e.status = std::to_string(n_markers) + " markers < " + std::to_string(settings_.min_markers) + " needed (" +
+               std::to_string(dropped) + " dropped as outliers)";
+    return e;
+  }
+  const PlanarPose pose = fit_planar_pose(obj, img, K);
   if (!pose.ok) {
     e.status = "solvePnP failed";
     return e;

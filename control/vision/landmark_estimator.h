@@ -18,6 +18,13 @@
 //    psi -+ phi is determined); at |sin theta| >= 1 - 1e-12 phi is set to 0 and
 //    psi carries the rotation (aero/rotation.h). An aircraft looking at the ground
 //    with a forward camera is far from there; nothing else is special-cased.
+//    Before the fit the markers vote (control/vision/planar_pose.h,
+//    consistent_markers): a false detection (ArUco reading a distant marker's
+//    id on a near square) whose corners the others' pose misses by more than
+//    4 max_reprojection_px is dropped; with fewer than three markers none can be.
+//    A pose whose planar alternative (IPPE's second solution) also reprojects
+//    within max_reprojection_px is not valid ("ambiguous pose": one small or
+//    distant marker seen nearly face-on).
 // 3. Quality: reprojection RMS e over all corners used:
 //        quality = 1 - e / max_reprojection_px  (in (0, 1]);
 //    e > max_reprojection_px is not valid ("reprojection error too large").

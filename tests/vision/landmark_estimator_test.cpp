@@ -116,6 +116,11 @@ TEST(LandmarkEstimator, AFalseDetectionIsOutvotedByTheMarkersThatAgree) {
   EXPECT_NEAR(e.theta_rad, 0.05, 1e-7);
   EXPECT_LT(angle_error(e.psi_rad, 0.4), 1e-7);
   EXPECT_LT((e.p_N_m - p0).norm(), 1e-5);
+  // four seen, three left: not enough for an estimator that needs four
+  vision::LandmarkSettings four;
+  four.min_markers = 4;
+  const vision::LandmarkEstimator est4(kLandmarkCam, mount, markers, kGround, four);
+  EXPECT_EQ(est4.estimate_from_detections(det).status, "3 markers < 4 needed (1 dropped as outliers)");
 }
 
 // The planar ambiguity: one small marker seen nearly face-on from far away has
