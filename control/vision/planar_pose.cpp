@@ -39,10 +39,11 @@ PlanarPose fit_planar_pose(const std::vector<cv::Point3d>& obj, const std::vecto
 
 namespace {
 
-/// Object points relative to their centroid (conditioning), the centroid in `ref`.
+/// The object points of the markers in `use` relative to their centroid
+/// (conditioning; the centroid in `ref`), their pixels appended to img_out.
 std::vector<cv::Point3d> centred(const std::vector<Eigen::Vector3d>& obj_N, const std::vector<bool>& use,
-                                 Eigen::Vector3d& ref, std::vector<cv::Point2d>* img_in,
-                                 std::vector<cv::Point2d>* img_out) {
+                                 Eigen::Vector3d& ref, const std::vector<cv::Point2d>& img_in,
+                                 std::vector<cv::Point2d>& img_out) {
   ref.setZero();
   int n = 0;
   for (size_t i = 0; i < obj_N.size(); ++i)
@@ -52,7 +53,7 @@ std::vector<cv::Point3d> centred(const std::vector<Eigen::Vector3d>& obj_N, cons
   for (size_t i = 0; i < obj_N.size(); ++i) {
     if (!use[i / 4]) continue;
     obj.emplace_back(obj_N[i].x() - ref.x(), obj_N[i].y() - ref.y(), obj_N[i].z() - ref.z());
-    if (img_in) img_out->push_back((*img_in)[i]);
+    img_out.push_back(img_in[i]);
   }
   return obj;
 }
@@ -90,8 +91,7 @@ std::vector<bool> consistent_markers(const std::vector<Eigen::Vector3d>& obj_N, 
     std::vector<bool> one(n, false);
     one[m] = true;
     std::vector<cv::Point2d> img_m;
-    auto img_copy = img;
-    const std::vector<cv::Point3d> obj_m = centred(obj_N, one, ref, &img_copy, &img_m);
+    const std::vector<cv::Point3d> obj_m = centred(obj_N, one, ref, img, img_m);
     std::vector<cv::Mat> rvecs, tvecs;
     if (cv::solvePnPGeneric(obj_m, img_m, K, cv::noArray(), rvecs, tvecs, false, cv::SOLVEPNP_IPPE) < 1) continue;
     for (size_t s = 0; s < rvecs.size(); ++s) {
@@ -117,8 +117,7 @@ std::vector<bool> consistent_markers(const std::vector<Eigen::Vector3d>& obj_N, 
   // the set's joint fit; then without its own outliers (at tol_px), once
   for (int round = 0; round < 2; ++round) {
     std::vector<cv::Point2d> img_k;
-    auto img_copy = img;
-    const std::vector<cv::Point3d> obj_k = centred(obj_N, keep, ref, &img_copy, &img_k);
+    const std::vector<cv::Point3d> obj_k = centred(obj_N, keep, ref, img, img_k);
     const PlanarPose p = fit_planar_pose(obj_k, img_k, K);
     if (!p.ok) break;
     const std::vector<double> e = marker_errors(obj_N, img, ref, p.rvec, p.tvec, K);
