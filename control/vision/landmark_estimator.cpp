@@ -130,6 +130,7 @@ AttitudeEstimate LandmarkEstimator::estimate_from_detections(const std::vector<M
   for (const auto& q : obj_N) ref += q;
   ref /= static_cast<double>(obj_N.size());
   std::vector<cv::Point3d> obj;
+  obj.reserve(obj_N.size());
   for (const auto& q : obj_N) obj.emplace_back(q.x() - ref.x(), q.y() - ref.y(), q.z() - ref.z());  // conditioning
   const int n_markers = static_cast<int>(obj_N.size() / 4);
   if (n_markers < settings_.min_markers) {

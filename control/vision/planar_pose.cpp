@@ -63,6 +63,7 @@ std::vector<double> marker_errors(const std::vector<Eigen::Vector3d>& obj_N, con
                                   const Eigen::Vector3d& ref, const cv::Mat& rvec, const cv::Mat& tvec,
                                   const cv::Mat& K) {
   std::vector<cv::Point3d> obj;
+  obj.reserve(obj_N.size());
   for (const auto& q : obj_N) obj.emplace_back(q.x() - ref.x(), q.y() - ref.y(), q.z() - ref.z());
   std::vector<cv::Point2d> re;
   cv::projectPoints(obj, rvec, tvec, K, cv::noArray(), re);
