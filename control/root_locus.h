@@ -19,7 +19,8 @@
 // For K < 0 (the complementary locus) rule 4's angles are 2r 180 deg / q and
 // rule 5 reads "an even number". The rules are stated for monic N and Delta:
 // with leading coefficients of opposite sign (the thesis's theta/delta_e, whose
-// N leads with M_de < 0), K > 0 follows the K < 0 forms and K < 0 the K > 0 ones.  Also computed: breakaway / break-in points
+// N leads with M_de < 0), K > 0 follows the K < 0 forms and K < 0 the K > 0 ones.
+// Also computed: breakaway / break-in points
 // (real roots of dK/ds = 0 with K(s) = -Delta(s)/N(s), i.e. of
 // Delta' N - Delta N' = 0) and imaginary-axis crossings (s = j w with
 // Delta(jw) + K N(jw) = 0 for real K, the Routh-Hurwitz marginal gains).

@@ -3,7 +3,6 @@
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <opencv2/aruco.hpp>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core/eigen.hpp>
@@ -11,6 +10,7 @@
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "aero/rotation.h"
 #include "control/vision/planar_pose.h"
@@ -119,20 +119,12 @@ AttitudeEstimate LandmarkEstimator::estimate_from_detections(const std::vector<M
   // pulled the joint fit off the genuine ones and rejected the frame, or left
   // a badly conditioned pose of two markers (an external review).
   const std::vector<bool> keep = consistent_markers(obj_N, img, K, kOutlierFactor * settings_.max_reprojection_px);
-  int dropped = 0;
-  for (size_t m = keep.size(); m-- > 0;) {
-    if (keep[m]) continue;
-    obj_N.erase(obj_N.begin() + static_cast<long>(4 * m), obj_N.begin() + static_cast<long>(4 * m + 4));
-    img.erase(img.begin() + static_cast<long>(4 * m), img.begin() + static_cast<long>(4 * m + 4));
-    ++dropped;
-  }
-  Eigen::Vector3d ref = Eigen::Vector3d::Zero();
-  for (const auto& q : obj_N) ref += q;
-  ref /= static_cast<double>(obj_N.size());
-  std::vector<cv::Point3d> obj;
-  obj.reserve(obj_N.size());
-  for (const auto& q : obj_N) obj.emplace_back(q.x() - ref.x(), q.y() - ref.y(), q.z() - ref.z());  // conditioning
-  const int n_markers = static_cast<int>(obj_N.size() / 4);
+  const int dropped = static_cast<int>(std::count(keep.begin(), keep.end(), false));
+  Eigen::Vector3d ref;
+  std::vector<cv::Point2d> img_kept;
+  const std::vector<cv::Point3d> obj = centred(obj_N, keep, ref, img, img_kept);
+  img = std::move(img_kept);
+  const int n_markers = n_seen - dropped;
   if (n_markers < settings_.min_markers) {
     e.status = std::to_string(n_markers) + " markers < " + std::to_string(settings_.min_markers) + " needed (" +
                std::to_string(dropped) + " dropped as outliers)";

@@ -37,10 +37,6 @@ PlanarPose fit_planar_pose(const std::vector<cv::Point3d>& obj, const std::vecto
   return p;
 }
 
-namespace {
-
-/// The object points of the markers in `use` relative to their centroid
-/// (conditioning; the centroid in `ref`), their pixels appended to img_out.
 std::vector<cv::Point3d> centred(const std::vector<Eigen::Vector3d>& obj_N, const std::vector<bool>& use,
                                  Eigen::Vector3d& ref, const std::vector<cv::Point2d>& img_in,
                                  std::vector<cv::Point2d>& img_out) {
@@ -57,6 +53,8 @@ std::vector<cv::Point3d> centred(const std::vector<Eigen::Vector3d>& obj_N, cons
   }
   return obj;
 }
+
+namespace {
 
 /// Per-marker reprojection RMS of all markers under (rvec, tvec) for object points relative to `ref`.
 std::vector<double> marker_errors(const std::vector<Eigen::Vector3d>& obj_N, const std::vector<cv::Point2d>& img,

@@ -25,6 +25,13 @@ struct PlanarPose {
 };
 PlanarPose fit_planar_pose(const std::vector<cv::Point3d>& obj, const std::vector<cv::Point2d>& img, const cv::Mat& K);
 
+/// The corners (4 per marker) of the markers with use[m], as object points
+/// relative to their centroid (for conditioning; the centroid returned in
+/// `ref`), and their pixels appended to img_out in the same order.
+std::vector<cv::Point3d> centred(const std::vector<Eigen::Vector3d>& obj_N, const std::vector<bool>& use,
+                                 Eigen::Vector3d& ref, const std::vector<cv::Point2d>& img_in,
+                                 std::vector<cv::Point2d>& img_out);
+
 /// Marker-level consensus (RANSAC over markers, Fischler & Bolles 1981, with
 /// every hypothesis tried: there are few markers): each marker's own IPPE
 /// poses (both) are hypotheses; a marker supports one when its corners
