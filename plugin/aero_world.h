@@ -86,6 +86,7 @@
 #include <exception>
 #include <map>
 #include <memory>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -94,7 +95,8 @@ namespace plugin {
 
 enum class GyroscopicMode { ImplicitBody, ImplicitWorld, Explicit, None };
 enum class ContactPolicy {
-  StopRun,   ///< contact with any other body sets a failed RunStatus (wrenches stop)
+  StopRun,   ///< contact with any other body that has a contact response (not a trigger volume,
+             ///< CF_NO_CONTACT_RESPONSE) sets a failed RunStatus (wrenches stop)
   Physical,  ///< Bullet resolves the contact; AeroWorld ignores it
 };
 
@@ -124,8 +126,10 @@ struct AircraftOptions {
 };
 
 /// Why a run must stop. ok == true until the first failure; later failures do
-/// not overwrite it. Once !ok, AeroWorld stops calling providers and applies
-/// gravity only; Bullet keeps stepping (the caller stops the run).
+/// not overwrite it. Once !ok, AeroWorld stops calling providers (of every
+/// aircraft: a run stops whole) and applies gravity only; Bullet keeps
+/// stepping (the caller stops the run, or removes or mends what failed and
+/// calls AeroWorld::clear_status()).
 struct RunStatus {
   bool ok = true;
   std::string reason;    ///< one sentence: what, which aircraft, when
@@ -137,10 +141,11 @@ struct RunStatus {
 
 class AeroWorld {
  public:
-  /// Attaches to `world` (not owned; must outlive this) and installs the
-  /// pre-tick callback (see header comment). Gravity on aircraft is g_m_s2
-  /// along +z_N; with set_world_gravity, world.setGravity(frame.gravity_world(g))
-  /// too, for the other bodies. Throws std::logic_error if another AeroWorld is
+  /// Attaches to `world` (not owned; must outlive this: destroy the AeroWorld
+  /// first) and installs the pre-tick callback (see header comment). Gravity
+  /// on aircraft is g_m_s2 along +z_N; with set_world_gravity,
+  /// world.setGravity(frame.gravity_world(g)) too, for the other bodies (the
+  /// world's previous gravity is restored by the destructor). Throws std::logic_error if another AeroWorld is
   /// attached to `world`, std::invalid_argument for a non-finite or negative g.
   AeroWorld(btDiscreteDynamicsWorld& world, UpAxis up, double g_m_s2 = 9.80665, bool set_world_gravity = true);
   ~AeroWorld();  ///< removes/detaches every aircraft, restores the previous pre-tick callback
@@ -154,17 +159,23 @@ class AeroWorld {
   /// adds it to the world. Returns the aircraft id (0, 1, 2, ... never reused).
   /// Throws std::invalid_argument for mass <= 0, non-finite state, bad inertia
   /// (message from principal_axes) or a non-positive box half extent;
-  /// std::invalid_argument for a null provider; std::logic_error inside a step.
+  /// std::invalid_argument for a null provider or one that already flies an
+  /// aircraft (a provider serves one aircraft: it may hold that aircraft's
+  /// state); std::logic_error inside a step.
   int add_aircraft(const aero::MassProperties& mass, const aero::RigidBodyState& initial,
                    std::shared_ptr<WrenchProvider> provider, const AircraftOptions& options = {});
 
   /// Makes the user's dynamic body an aircraft. Its local frame must be the
   /// aircraft's principal frame P with origin at the CG, and q_BP (v_B = q_BP v_P)
   /// gives P in B (PrincipalAxes::q_BP). AeroWorld overrides its gravity
-  /// (flag BT_DISABLE_WORLD_GRAVITY), gyroscopic flag and activation state
-  /// (DISABLE_DEACTIVATION), restoring them on removal; options.shape is unused.
-  /// The body need not be in the world yet. Throws std::invalid_argument for a
-  /// static/kinematic body, a body already attached, or a null provider.
+  /// (flag BT_DISABLE_WORLD_GRAVITY), gyroscopic flag, activation state
+  /// (DISABLE_DEACTIVATION) and damping (0: the aero model is the aircraft's
+  /// damping), restoring them on removal; its linear and angular factors stay
+  /// the user's (a locked axis changes the flight); options.shape is unused.
+  /// The body need not be in the world yet; it must stay alive until
+  /// remove_aircraft(id) or the AeroWorld's destruction. Throws
+  /// std::invalid_argument for a static/kinematic body, a body already
+  /// attached, a null provider, or a provider that flies another aircraft.
   /// The body's mass and inertia are taken as given: they must be the
   /// aircraft's (its provider computes the wrench for the aircraft, Bullet
   /// divides by the body's). The overload below checks them.
@@ -190,7 +201,13 @@ class AeroWorld {
   /// The aircraft's state read from its body now (p_N, q_NB, v_B, w_B).
   aero::RigidBodyState state(int id) const;
 
-  const RunStatus& status() const { return status_; }
+  /// The run's status; also reports a failure when the world's pre-tick slot
+  /// no longer holds AeroWorld's callback (replaced by the user).
+  const RunStatus& status() const;
+  /// Clears a failed status: providers are called again from the next
+  /// substep. For after removing or mending what failed (a contact that is
+  /// still there fails again at the next substep). std::logic_error inside a step.
+  void clear_status();
   /// Scans the dispatcher's contact manifolds for StopRun aircraft touching
   /// any other body and records the first as a failed status. Runs at the
   /// start of every substep (manifolds are those of the previous substep's
@@ -210,6 +227,11 @@ class AeroWorld {
   btInternalTickCallback chained_pre_tick() const { return chained_; }
   /// True while the world's pre-tick slot holds AeroWorld's callback.
   bool callback_installed() const;
+  /// Puts AeroWorld's callback back into the world's pre-tick slot after
+  /// something replaced it; the replacing callback becomes the chained one
+  /// (in place of the one chained before).
+  /// (A status failed by the replacement stays failed: clear_status().)
+  void reinstall_pre_tick();
 
  private:
   struct Aircraft {
@@ -222,6 +244,7 @@ class AeroWorld {
     AircraftOptions options;
     int saved_flags = 0, saved_activation = 0;  // attached bodies: restored on removal
     btVector3 saved_gravity{0, 0, 0};
+    double saved_linear_damping = 0.0, saved_angular_damping = 0.0;
     int id = -1;
   };
   /// What a substep touches, per aircraft, in one flat array in ascending id
@@ -281,7 +304,10 @@ class AeroWorld {
   Eigen::Matrix3d single_R_UB_ = Eigen::Matrix3d::Identity();
   std::vector<std::pair<const btCollisionObject*, const Aircraft*>> by_body_;  // sorted by body: aircraft_of
   int next_id_ = 0;
-  RunStatus status_;
+  mutable RunStatus status_;  // mutable: status() records a replaced callback when it is read
+  std::set<const WrenchProvider*> providers_;  // one aircraft per provider (attach)
+  btVector3 saved_world_gravity_{0, 0, 0};
+  bool world_gravity_set_ = false;
   double t_s_ = 0.0;          // start of the next substep
   double run_t0_ = 0.0, run_dt_ = 0.0;  // current run of equal substeps
   long long run_k_ = 0, substeps_ = 0;

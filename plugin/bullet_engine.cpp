@@ -33,7 +33,7 @@ std::vector<control::FlightLog> run_bullet(const std::vector<BulletBody>& bodies
       ao.contact = o.contact;
       ao.gyroscopic = o.gyroscopic;
       ids.push_back(aw.add_aircraft(b.chain->constants().params.mass, b.initial,
-                                    std::make_shared<ChainProvider>(*b.chain), ao));
+                                    std::make_shared<ChainProvider>(ChainProvider::unowned(*b.chain)), ao));
       logs.push_back({b.name, "bullet", {}, {}, {}, {}});
       logs.back().samples.reserve(static_cast<size_t>(o.steps / std::max(o.log_every, 1) + 2));  // no 2x growth
     }

@@ -18,6 +18,15 @@
 // libmvec's atan, asin and exp/log; equal to chain.wrench to ~1e-15 relative). A lane the kernel leaves
 // (no airspeed, flying backwards, above the troposphere, a non-finite state)
 // is evaluated by chain.wrench, which gives the value or its exact error.
+//
+// The scenario engines check the chain's runtime guards (control/run_guards.h)
+// once per logged step; inside the substep they are not checked. Embedding,
+// call provider.chain().check_guards(aero_world.time_s(), aero_world.state(id))
+// after stepSimulation to have them.
+#include <memory>
+#include <stdexcept>
+#include <utility>
+
 #include "aero/coefficient_model.h"
 #include "control/aircraft_chain.h"
 #include "plugin/wrench_provider.h"
@@ -26,10 +35,31 @@ namespace plugin {
 
 class ChainProvider final : public WrenchProvider {
  public:
-  explicit ChainProvider(control::AircraftChain& chain)
-      : chain_(chain),
-        batch_model_(aero::wrench_batch_vectorized() ? dynamic_cast<const aero::CoefficientModel*>(&chain.model())
+  /// Shares the ownership of `chain`, so it lives as long as the provider
+  /// (AeroWorld keeps its providers until the aircraft is removed). Throws
+  /// std::invalid_argument for nullptr. For a chain owned elsewhere that
+  /// outlives the aircraft, pass unowned(chain).
+  explicit ChainProvider(std::shared_ptr<control::AircraftChain> chain)
+      : owner_(chain ? std::move(chain) : throw std::invalid_argument("ChainProvider: null chain")),
+        chain_(*owner_),
+        batch_model_(aero::wrench_batch_vectorized() ? dynamic_cast<const aero::CoefficientModel*>(&chain_.model())
                                                      : nullptr) {}
+  /// Takes the chain over.
+  explicit ChainProvider(control::AircraftChain&& chain)
+      : ChainProvider(std::make_shared<control::AircraftChain>(std::move(chain))) {}
+  /// A reference alone gave a provider that outlived a local chain (a
+  /// use-after-free): pass std::move(chain), a shared_ptr, or unowned(chain).
+  explicit ChainProvider(control::AircraftChain&) = delete;
+
+  /// A shared_ptr that does not own `chain` (the aliasing constructor with no
+  /// owner): for a chain whose owner keeps it alive longer than the aircraft.
+  static std::shared_ptr<control::AircraftChain> unowned(control::AircraftChain& chain) {
+    return {std::shared_ptr<void>(), &chain};
+  }
+
+  /// The chain the provider steps (e.g. for check_guards after stepSimulation:
+  /// the runtime guards are not checked inside the substep).
+  control::AircraftChain& chain() const { return chain_; }
 
   Wrench wrench_B(double t_s, double dt_s, const BodyState& state) override {
     begin(t_s, dt_s, state);
@@ -62,6 +92,7 @@ class ChainProvider final : public WrenchProvider {
     return {w.F_B_N, w.M_B_N_m};
   }
 
+  std::shared_ptr<control::AircraftChain> owner_;  // empty for unowned(chain)
   control::AircraftChain& chain_;
   const aero::CoefficientModel* batch_model_;  // the batch key; nullptr: not batched
 };

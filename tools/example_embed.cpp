@@ -27,7 +27,9 @@ int main(int argc, char** argv) {
   auto model = std::make_shared<aero::CoefficientModel>(ac);
   aero::SixDofParams params;
   params.mass = ac.mass;
-  const aero::TrimResult trim = aero::trim(ac, *model, params, aero::reference_trim_request(ac));
+  aero::TrimRequest request = aero::reference_trim_request(ac);  // the file's speed, level flight
+  request.altitude_m = 1000.0;  // trimmed where it will fly: the air's density is the altitude's
+  const aero::TrimResult trim = aero::trim(ac, *model, params, request);
   if (!trim.converged) {
     std::cerr << trim.message << "\n";
     return 1;
@@ -35,17 +37,18 @@ int main(int argc, char** argv) {
   // 2. The per-step chain: commands (here open loop: the trim plus a 1-deg elevator pulse; a
   //    control::CommandSource taking (t, state) closes a loop), actuators, aero.
   const aero::Controls u0 = trim.controls;
-  control::AircraftChain chain(model, params, aero::ActuatorSet(ac, {0.05, 0.05, 0.05, 0.5}, u0),
-                               control::OpenLoopCommand([u0](double t) {
-                                 aero::Controls u = u0;
-                                 if (t > 1.0 && t < 2.0) u.delta_e_rad -= 1.0 * M_PI / 180;
-                                 return u;
-                               }));
-  // 3. Attach the plugin to the world (Z up) and add the aircraft at its trim, 1000 m up.
+  //    The provider below shares the chain's ownership, so the chain lives as long as the aircraft.
+  auto chain = std::make_shared<control::AircraftChain>(model, params,
+                                                        aero::ActuatorSet(ac, {0.05, 0.05, 0.05, 0.5}, u0),
+                                                        control::OpenLoopCommand([u0](double t) {
+                                                          aero::Controls u = u0;
+                                                          if (t > 1.0 && t < 2.0) u.delta_e_rad -= 1.0 * M_PI / 180;
+                                                          return u;
+                                                        }));
+  // 3. Attach the plugin to the world (Z up) and add the aircraft at its trim point
+  //    (p_N = (0, 0, -1000 m): above the origin at the trim's altitude).
   plugin::AeroWorld aero_world(world, plugin::UpAxis::Z);
-  aero::RigidBodyState start = trim.point.state;
-  start.p_N_m = {0, 0, -1000};
-  const int id = aero_world.add_aircraft(ac.mass, start, std::make_shared<plugin::ChainProvider>(chain));
+  const int id = aero_world.add_aircraft(ac.mass, trim.point.state, std::make_shared<plugin::ChainProvider>(chain));
 
   // 4. Step your world as usual; any dt / substeps is correct.
   for (int i = 0; i < 600; ++i) {

@@ -300,7 +300,7 @@ void run_plugin(benchmark::State& st, Provider provider, bool aircraft_settings)
     if (with_aero) {
       chains.push_back(std::make_unique<control::AircraftChain>(nav.make_chain()));
       if (provider == Provider::Chain) {
-        p = std::make_shared<plugin::ChainProvider>(*chains.back());
+        p = std::make_shared<plugin::ChainProvider>(plugin::ChainProvider::unowned(*chains.back()));
       } else {
         p = std::make_shared<HeldDeflections>(*chains.back());
       }

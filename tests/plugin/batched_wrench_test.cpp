@@ -33,7 +33,7 @@ constexpr double kDt = 1.0 / 240.0;
 // The chain behind a provider without a batch key: the unbatched path.
 class Unbatched final : public plugin::WrenchProvider {
  public:
-  explicit Unbatched(control::AircraftChain& chain) : inner_(chain) {}
+  explicit Unbatched(control::AircraftChain& chain) : inner_(plugin::ChainProvider::unowned(chain)) {}
   plugin::Wrench wrench_B(double t, double dt, const plugin::BodyState& x) override { return inner_.wrench_B(t, dt, x); }
 
  private:
@@ -93,7 +93,7 @@ FleetRun fly(int n, bool batched, long steps, const std::vector<int>& spoil = {}
     if (std::find(spoil.begin(), spoil.end(), i) != spoil.end()) x.v_B_m_s.setZero();
     std::shared_ptr<plugin::WrenchProvider> p;
     if (batched) {
-      p = std::make_shared<plugin::ChainProvider>(*chains.back());
+      p = std::make_shared<plugin::ChainProvider>(plugin::ChainProvider::unowned(*chains.back()));
     } else {
       p = std::make_shared<Unbatched>(*chains.back());
     }
@@ -263,7 +263,8 @@ TEST(BatchedWrench, ChainProvidersShareABatchKeyPerCoefficientModel) {
                            control::OpenLoopCommand([](double) { return aero::Controls{}; }));
   control::AircraftChain c(f.model_b, f.params, aero::ActuatorSet(f.ac, {}, f.trim.controls),
                            control::OpenLoopCommand([](double) { return aero::Controls{}; }));
-  const plugin::ChainProvider pa(a), pa2(a), pc(c);
+  using plugin::ChainProvider;
+  const ChainProvider pa(ChainProvider::unowned(a)), pa2(ChainProvider::unowned(a)), pc(ChainProvider::unowned(c));
   if (!aero::wrench_batch_vectorized()) {
     EXPECT_EQ(pa.batch_key(), nullptr);  // no vector kernel: never batched
     return;
