@@ -23,6 +23,7 @@
 //
 // Error control (HNW II.4, (4.10)-(4.13), and their code DOPRI5):
 //   sc_i = atol + rtol max(|x_i|, |x5_i|),  err = sqrt(1/n sum (e_i / sc_i)^2)
+//   (sc_i = 0, atol = 0 on an exact zero: the component counts 0 if e_i = 0, else without bound)
 //   accept if err <= 1;  h_new = h / clamp(err^(1/5 - 0.75 beta) / err_old^beta / safety,
 //                                          1/fac_max, 1/fac_min)
 // (beta > 0 is the PI / Lund stabilization, HNW IV.2; beta = 0 is the classic
@@ -333,12 +334,25 @@ class DormandPrince {
  private:
   static constexpr double kEps = std::numeric_limits<double>::epsilon();
 
+  // sqrt(1/n sum (v_i / sc_i)^2). A component with sc_i = 0 (atol = 0 and
+  // x_i = 0: a purely relative tolerance on an exact zero) counts 0 when v_i
+  // is 0 too and without bound otherwise; 0 / 0 made the norm NaN.
+  template <class V, class S>
+  static double scaled_rms(const V& v, const S& sc) {
+    double sum = 0.0;
+    for (Eigen::Index i = 0; i < v.size(); ++i) {
+      const double r = sc[i] > 0.0 ? v[i] / sc[i] : (v[i] == 0.0 ? 0.0 : std::numeric_limits<double>::infinity());
+      sum += r * r;
+    }
+    return std::sqrt(sum / static_cast<double>(v.size()));
+  }
+
   double error_norm(double hs) const {
     using C = detail::Dp5;
-    const auto sc = (opt_.atol + opt_.rtol * x_.cwiseAbs().cwiseMax(x_new_.cwiseAbs()).array());
-    const auto e =
+    const State sc = (opt_.atol + opt_.rtol * x_.cwiseAbs().cwiseMax(x_new_.cwiseAbs()).array()).matrix();
+    const State e =
         hs * (C::e1 * k_[0] + C::e3 * k_[2] + C::e4 * k_[3] + C::e5 * k_[4] + C::e6 * k_[5] + C::e7 * k_[6]);
-    return std::sqrt((e.array() / sc).square().sum() / static_cast<double>(x_.size()));
+    return scaled_rms(e, sc);
   }
 
   // HNW II.4 "starting step size": h0 = 0.01 ||x0|| / ||f0||, one Euler step,
@@ -346,17 +360,16 @@ class DormandPrince {
   template <class F>
   double initial_step(F& f, double dir) {
     if (opt_.h_init > 0) return std::min(opt_.h_init, opt_.h_max);
-    const auto sc = opt_.atol + opt_.rtol * x_.cwiseAbs().array();
-    const double n = static_cast<double>(x_.size());
-    const double d0 = std::sqrt((x_.array() / sc).square().sum() / n);
-    const double d1 = std::sqrt((k_[0].array() / sc).square().sum() / n);
+    const State sc = (opt_.atol + opt_.rtol * x_.cwiseAbs().array()).matrix();
+    const double d0 = scaled_rms(x_, sc);
+    const double d1 = scaled_rms(k_[0], sc);
     double h0 = (d0 < 1e-5 || d1 < 1e-5) ? 1e-6 : 0.01 * d0 / d1;
     h0 = std::min(h0, opt_.h_max);
     xs_ = x_ + (dir * h0) * k_[0];
     const State f1 = f(t_ + dir * h0, xs_);
     ++stats_.n_f_evals;
     if (!f1.allFinite()) return h0;
-    const double d2 = std::sqrt(((f1 - k_[0]).array() / sc).square().sum() / n) / h0;
+    const double d2 = scaled_rms(State(f1 - k_[0]), sc) / h0;
     const double d12 = std::max(d1, d2);
     const double h1 = d12 <= 1e-15 ? std::max(1e-6, h0 * 1e-3) : std::pow(0.01 / d12, 0.2);
     return std::min({100 * h0, h1, opt_.h_max});

@@ -270,6 +270,21 @@ TEST(DormandPrince, NonAutonomousProblemToTolerance) {
   EXPECT_NEAR(r.x(0), riccati_exact(3.0), 1e-10);
 }
 
+// A purely relative tolerance (atol = 0, allowed) on a state with a component
+// that stays exactly 0: its scale rtol |x_i| is 0, and 0 / 0 made the error
+// norm NaN (a review: "step size too small" at t = 0, |h| = nan). Exact:
+// x_0(t) = e^-t, x_1 = 0.
+TEST(DormandPrince, PureRelativeToleranceOnAnExactZeroComponent) {
+  const auto f = [](double, const Vec2& x) { return Vec2(-x(0), 0.0); };
+  for (const double h_init : {0.0, 0.01}) {  // the automatic first step, and a given one
+    aero::DormandPrince<Vec2> dp({.rtol = 1e-8, .atol = 0.0, .h_init = h_init});
+    const auto r = dp.integrate(f, 0.0, Vec2(1.0, 0.0), 1.0);
+    ASSERT_TRUE(r.ok()) << r.message;
+    EXPECT_NEAR(r.x(0), std::exp(-1.0), 10 * 1e-8 * std::exp(-1.0)) << "h_init " << h_init;
+    EXPECT_EQ(r.x(1), 0.0);
+  }
+}
+
 TEST(DormandPrince, DenseOutputMatchesClosedFormBetweenSteps) {
   // GIVEN rtol = atol = 1e-8 on y' = -2ty^2 and 301 output times on [0, 3]
   const double tol = 1e-8;
