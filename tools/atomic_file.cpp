@@ -35,6 +35,29 @@ bool synced(int fd, bool in_place) {
   return in_place && (errno == EINVAL || errno == EROFS);
 }
 
+/// The writer's own first step, tried before the run: a temporary file made
+/// (and removed) beside the final target, which is where the output's
+/// temporary goes. A device or FIFO is written in place and needs no probe;
+/// a folder cannot be replaced by a file.
+void probe_writable(const std::string& output) {
+  const std::string target = final_target(output);
+  std::error_code ec;
+  const fs::file_status st = fs::status(target, ec);
+  if (fs::is_directory(st)) {
+    throw std::runtime_error("cannot write '" + output + "': it is a folder; give the path of a file; nothing was run");
+  }
+  if (is_device_or_fifo(st)) return;
+  std::string probe = (fs::absolute(target).parent_path() / ".aerobullet-probe-XXXXXX").string();
+  const int fd = ::mkstemp(probe.data());
+  if (fd < 0) {
+    throw std::runtime_error("cannot write '" + output + "': cannot create a file in its folder '" +
+                             fs::absolute(target).parent_path().string() + "': " + std::strerror(errno) +
+                             "; nothing was run");
+  }
+  ::close(fd);
+  ::unlink(probe.c_str());
+}
+
 }  // namespace
 
 // Only the last component needs following: rename(2) replaces the last
@@ -193,12 +216,14 @@ void check_outputs_spare_inputs(const std::vector<std::string>& outputs, const s
     return resolved(a) == resolved(b);
   };
   for (const std::string& output : outputs) {  // before any work, not after it: a long run lost to a typo
+    if (output.empty()) throw std::runtime_error("an output path is empty; nothing was run");
     const fs::path dir = fs::absolute(output).parent_path();
     std::error_code ec;
     if (!fs::is_directory(dir, ec)) {
       throw std::runtime_error("cannot write '" + output + "': its folder '" + dir.string() +
                                "' does not exist; nothing was run");
     }
+    probe_writable(output);
   }
   for (size_t i = 0; i < outputs.size(); ++i) {
     for (const std::string& in : inputs) {

@@ -1,4 +1,5 @@
 #include <iomanip>
+#include <iostream>
 #include <memory>
 #include <sstream>
 
@@ -34,6 +35,10 @@ Command add_crosscheck_command(CLI::App& app) {
       check_outputs_spare_inputs(outputs, inputs);
     }
     const CrosscheckResult r = crosscheck(sc, parse_dt_list(o->dt_list), o->linear);
+    if (const size_t n = sc.aircraft.size() + sc.rigid_bodies.size(); n > 1) {
+      std::cerr << "note: the cross-check flies the scenario's first body only, '" << r.body << "' (of " << n
+                << ")\n";
+    }
     std::ostringstream report;
     if (o->json) {
       report << crosscheck_json(r).dump(2) << "\n";

@@ -80,6 +80,17 @@ Command add_simulate_command(CLI::App& app) {
     ov.dt_s = o->dt;
     ov.duration_s = o->duration;
     ov.substeps = o->substeps;
+    // An option of another engine would be ignored without a word: refused.
+    const aero::EngineKind engine = ov.engine.value_or(sc.simulation.engine);
+    if (!o->integrator.empty() && engine != aero::EngineKind::Native) {
+      throw std::runtime_error("--integrator chooses the native engine's integrator; the " +
+                               std::string(aero::to_string(engine)) +
+                               " engine has its own (give --engine native, or drop --integrator)");
+    }
+    if (o->substeps && engine != aero::EngineKind::Bullet) {
+      throw std::runtime_error("--substeps sets Bullet's substeps; the " + std::string(aero::to_string(engine)) +
+                               " engine steps at dt (give --engine bullet, or a smaller --dt)");
+    }
     plugin::PreparedRun run = plugin::prepare_run(sc, ov);
     throw_if_interrupted("before the run started; nothing was written");
     run.stop_requested = [] { return interrupt_requested(); };

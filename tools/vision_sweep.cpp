@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cmath>
 #include <iomanip>
+#include <limits>
 #include <mutex>
 #include <set>
 #include <sstream>
@@ -109,7 +110,10 @@ SweepRow judge_sweep_case(const SweepCase& c, const control::FlightLog& run,
       ++n_head;
     }
   }
-  const auto root = [](double sum, long n) { return n > 0 ? std::sqrt(sum / static_cast<double>(n)) : 0.0; };
+  // No frame measured: no error either (NaN: "nan" in the CSV, "-" in the table), not 0.
+  const auto root = [](double sum, long n) {
+    return n > 0 ? std::sqrt(sum / static_cast<double>(n)) : std::numeric_limits<double>::quiet_NaN();
+  };
   row.seen_rms_rad = {root(seen2.x(), n_seen), root(seen2.y(), n_seen), root(seen2.z(), n_seen)};
   row.est_rms_rad = {root(est2.x(), n_att), root(est2.y(), n_att), root(est2.z(), n_head)};
   row.valid_fraction = n_seen > 0 ? static_cast<double>(n_att) / static_cast<double>(n_seen) : 0.0;
@@ -240,11 +244,13 @@ std::string sweep_markdown(const std::vector<SweepRow>& rows) {
   std::ostringstream o;
   o << "| camera | seen roll / pitch / heading error, RMS | roll / pitch vs truth-fed twin, RMS | max pitch "
        "difference to the twin | closed loop |\n|---|---|---|---|---|\n";
+  const auto deg = [](double rad) {  // "-" when nothing was measured (NaN)
+    return std::isnan(rad) ? std::string("-") : sweep_fixed(rad / kSweepDeg, 3) + "°";
+  };
   for (const SweepRow& r : rows) {
     o << "| " << sweep_fixed(r.camera.rate_hz, 0) << " Hz, " << sweep_fixed(r.camera.latency_s * 1000.0, 0) << " ms | "
-      << sweep_fixed(r.seen_rms_rad.x() / kSweepDeg, 3) << "° / " << sweep_fixed(r.seen_rms_rad.y() / kSweepDeg, 3) << "° / "
-      << sweep_fixed(r.seen_rms_rad.z() / kSweepDeg, 3) << "° | " << sweep_fixed(r.twin_rms_rad.x() / kSweepDeg, 3) << "° / "
-      << sweep_fixed(r.twin_rms_rad.y() / kSweepDeg, 3) << "° | " << sweep_fixed(r.twin_max_rad.y() / kSweepDeg, 3) << "° | "
+      << deg(r.seen_rms_rad.x()) << " / " << deg(r.seen_rms_rad.y()) << " / " << deg(r.seen_rms_rad.z()) << " | "
+      << deg(r.twin_rms_rad.x()) << " / " << deg(r.twin_rms_rad.y()) << " | " << deg(r.twin_max_rad.y()) << " | "
       << (r.stable ? "stable" : (r.status == "ok" ? "not stable" : "stopped")) << " |\n";
   }
   return o.str();

@@ -443,7 +443,9 @@ TEST_F(SimulateCli, FailedPlotLeavesNoPartialFiles) {
 // stays behind. Measured: "<dir>/.sub.tmp", a complete 105 kB PNG, left next to
 // the directory "sub"; status 1 with "filesystem error: cannot rename: Is a
 // directory". Fixed: the fallback is limited to EXDEV and the staged file is
-// removed on failure.
+// removed on failure. Since session 14 an output that is a folder is refused
+// before the run (a review: a one-hour run, then "Is a directory"), so
+// nothing at all is written.
 TEST_F(SimulateCli, PlotOntoADirectoryLeavesNoTemporaryFile) {
   if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot is not installed";
   fs::create_directory(dir / "sub");
@@ -451,7 +453,9 @@ TEST_F(SimulateCli, PlotOntoADirectoryLeavesNoTemporaryFile) {
                         "--plot", path("sub")});
   EXPECT_NE(r.status, 0);
   EXPECT_EQ(lines_in(r.err), 1) << r.err;
-  EXPECT_EQ(names_in(dir), (std::vector<std::string>{"sub", "x.csv"}));
+  EXPECT_NE(r.err.find("it is a folder"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("nothing was run"), std::string::npos) << r.err;
+  EXPECT_EQ(names_in(dir), (std::vector<std::string>{"sub"}));
   EXPECT_TRUE(names_in(dir / "sub").empty());
 }
 

@@ -113,6 +113,23 @@ TEST_F(VisionSweepCli, ErrorGrowsWithLatencyAndTheCsvMatchesADirectRun) {
   EXPECT_NEAR(num(rows[3], "est_phi_rms_deg"), est_deg, 1e-6 + 1e-6 * est_deg);
 }
 
+// A latency longer than the flight: no frame arrives, so no error was
+// measured: NaN in the CSV and "-" in the table (a review found 0.000 deg,
+// indistinguishable from a perfect camera).
+TEST_F(VisionSweepCli, NoFrameMeasuredIsNoErrorNotAZeroOne) {
+  const std::string out = path("sweep.csv");
+  const CliRun r = run_cli_in_process({"vision-sweep", kWorlds + "/f4c_vision_attitude_hold.yaml", "--rates", "30",
+                                       "--latencies", "100", "--duration", "1", "--out", out});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::vector<Row> rows = read_csv(test_files::read(out));
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(num(rows[0], "valid_fraction"), 0.0);
+  for (const char* c : {"est_phi_rms_deg", "est_theta_rms_deg", "est_psi_rms_deg", "seen_phi_rms_deg"}) {
+    EXPECT_TRUE(std::isnan(num(rows[0], c))) << c << " = " << rows[0].at(c);
+  }
+  EXPECT_NE(r.out.find("| - / - / - |"), std::string::npos) << r.out;
+}
+
 TEST_F(VisionSweepCli, TheTwinIsTheTruthFile) {
   // truth_twin(vision scenario) flies bit for bit as the hand-written _truth twin.
   plugin::RunOverrides o;
