@@ -117,12 +117,38 @@ LinearModel linearize(const AeroModel& model, const RigidBodyConstants& k, const
   return lin;
 }
 
+namespace {
+const std::vector<std::string> kLonStates = {"u", "w", "q", "theta"}, kLatStates = {"v", "p", "r", "phi", "psi"};
+const std::vector<std::string> kLonInputs = {"delta_e", "thrust"}, kLatInputs = {"delta_a", "delta_r"};
+}  // namespace
+
 LinearModel longitudinal(const LinearModel& full) {
-  return full.select({"u", "w", "q", "theta"}, {"delta_e", "thrust"});
+  return full.select(kLonStates, kLonInputs);
 }
 
 LinearModel lateral(const LinearModel& full) {
-  return full.select({"v", "p", "r", "phi", "psi"}, {"delta_a", "delta_r"});
+  return full.select(kLatStates, kLatInputs);
+}
+
+double lon_lat_coupling(const LinearModel& full) {
+  const LinearModel c = coupled(full);
+  const Eigen::Index nl = static_cast<Eigen::Index>(kLonStates.size());
+  const Eigen::Index nt = static_cast<Eigen::Index>(kLatStates.size());
+  const Eigen::Index ml = static_cast<Eigen::Index>(kLonInputs.size());
+  const Eigen::Index mt = static_cast<Eigen::Index>(kLatInputs.size());
+  const double a = c.A.cwiseAbs().maxCoeff(), b = c.B.cwiseAbs().maxCoeff();
+  const double a_cross = std::max(c.A.topRightCorner(nl, nt).cwiseAbs().maxCoeff(),
+                                  c.A.bottomLeftCorner(nt, nl).cwiseAbs().maxCoeff());
+  const double b_cross = std::max(c.B.topRightCorner(nl, mt).cwiseAbs().maxCoeff(),
+                                  c.B.bottomLeftCorner(nt, ml).cwiseAbs().maxCoeff());
+  return std::max(a > 0.0 ? a_cross / a : a_cross, b > 0.0 ? b_cross / b : b_cross);
+}
+
+LinearModel coupled(const LinearModel& full) {
+  std::vector<std::string> states = kLonStates, inputs = kLonInputs;
+  states.insert(states.end(), kLatStates.begin(), kLatStates.end());
+  inputs.insert(inputs.end(), kLatInputs.begin(), kLatInputs.end());
+  return full.select(states, inputs);
 }
 
 }  // namespace aero

@@ -51,4 +51,21 @@ LinearModel linearize(const AeroModel& model, const RigidBodyConstants& k, const
 LinearModel longitudinal(const LinearModel& full);  ///< [u w q theta] x [delta_e thrust]
 LinearModel lateral(const LinearModel& full);       ///< [v p r phi psi] x [delta_a delta_r]
 
+/// The thesis's separation (3.4) holds at a wings-level trim (straight flight,
+/// level or climbing): the longitudinal and lateral blocks do not couple.
+/// In a turn they do (the Navion at 45 deg of bank: cross entries up to 6.9,
+/// and the split's phugoid period 50 % off the coupled model's). This is the
+/// largest cross entry of A (lateral states in the longitudinal rows and back)
+/// and of B (lateral inputs in the longitudinal rows and back), each relative
+/// to the largest entry of A or B over the nine states of coupled(): 0 to
+/// rounding at a wings-level trim.
+double lon_lat_coupling(const LinearModel& full);
+/// Above this, lon_lat_coupling makes the split a wrong model (the tools then
+/// analyse coupled(full)).
+constexpr double kSeparableCoupling = 1e-9;
+inline bool separable(const LinearModel& full) { return lon_lat_coupling(full) <= kSeparableCoupling; }
+/// [u w q theta v p r phi psi] x [delta_e thrust delta_a delta_r]: the model
+/// of the motion without the position, for a trim where the split does not hold.
+LinearModel coupled(const LinearModel& full);
+
 }  // namespace aero

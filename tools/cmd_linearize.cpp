@@ -33,8 +33,13 @@ Command add_linearize_command(CLI::App& app) {
     const aero::LinearModel full = aero::linearize(*t.model, k, t.trim.point);
     const aero::LinearModel lon = aero::longitudinal(full), lat = aero::lateral(full);
     const aero::ClassicalModel cl = aero::classical_model(t.aircraft, t.params.g_m_s2);
+    const double coupling = aero::lon_lat_coupling(full);
+    const bool separated = coupling <= aero::kSeparableCoupling;
     if (o->json) {
       out << nlohmann::json{{"full", linear_model_json(full)},
+                            {"separated", separated},
+                            {"lon_lat_coupling", coupling},
+                            {"coupled", linear_model_json(aero::coupled(full))},
                             {"longitudinal", linear_model_json(lon)},
                             {"lateral", linear_model_json(lat)},
                             {"classical",
@@ -46,8 +51,14 @@ Command add_linearize_command(CLI::App& app) {
     }
     out << "linearization of " << t.aircraft.name << " at V = " << t.request.V_m_s << " m/s, altitude "
         << t.request.altitude_m << " m (" << t.trim.message << ")\n\n";
-    print_model(out, "longitudinal (Jacobian)", lon);
-    print_model(out, "lateral (Jacobian)", lat);
+    if (separated) {
+      print_model(out, "longitudinal (Jacobian)", lon);
+      print_model(out, "lateral (Jacobian)", lat);
+    } else {  // the blocks alone would be a wrong model of this trim
+      out << "the trim couples the longitudinal and lateral motion (largest cross term " << coupling
+          << " of the largest entry): the separated blocks do not hold here\n\n";
+      print_model(out, "coupled (Jacobian)", aero::coupled(full));
+    }
     print_model(out, "longitudinal (classical form, thesis 4.1, at the file's reference)", cl.longitudinal);
     print_model(out, "lateral (classical form, thesis 4.1, at the file's reference)", cl.lateral);
     out << "full 12-state model: use --json\n";

@@ -214,29 +214,35 @@ Command add_modes_command(CLI::App& app) {
                                   "--form jacobian to linearize at another condition");
     }
     const TrimmedAircraft t = trim_from_options(*o, true);
-    aero::LinearModel lon, lat;
+    // The separated models where the split holds (a wings-level trim); in a
+    // turn, where the blocks couple, the coupled nine-state model (the split's
+    // modes there are wrong: the Navion's phugoid period 50 % off at 45 deg).
+    std::vector<std::pair<std::string, aero::LinearModel>> models;
+    double coupling = 0.0;
     if (x->form == "classical") {
       const aero::ClassicalModel cl = aero::classical_model(t.aircraft, t.params.g_m_s2);
-      lon = cl.longitudinal;
-      lat = cl.lateral;
+      models = {{"longitudinal", cl.longitudinal}, {"lateral", cl.lateral}};
     } else {
       const aero::LinearModel full = aero::linearize(*t.model, aero::RigidBodyConstants(t.params), t.trim.point);
-      lon = aero::longitudinal(full);
-      lat = aero::lateral(full);
+      coupling = aero::lon_lat_coupling(full);
+      if (coupling <= aero::kSeparableCoupling) {
+        models = {{"longitudinal", aero::longitudinal(full)}, {"lateral", aero::lateral(full)}};
+      } else {
+        models = {{"coupled", aero::coupled(full)}};
+      }
     }
     for (const auto& l : loops) {
-      const bool in_lon = has_state(lon, l.measured) && has_input(lon, l.input);
-      const bool in_lat = has_state(lat, l.measured) && has_input(lat, l.input);
-      if (!in_lon && !in_lat) {
+      bool inside = false;
+      for (const auto& [name, m] : models) inside = inside || (has_state(m, l.measured) && has_input(m, l.input));
+      if (!inside) {
         throw std::runtime_error("--feedback " + l.measured + ":" + l.input +
                                  ": the signal and the input must both be longitudinal (u w q theta; delta_e thrust) "
                                  "or both lateral (v p r phi psi; delta_a delta_r)");
       }
     }
-    lon = close_subsystem_loops(lon, loops);
-    lat = close_subsystem_loops(lat, loops);
     const double V = t.request.V_m_s;
-    std::vector<SubsystemAnalysis> subs = {analyse("longitudinal", lon, V), analyse("lateral", lat, V)};
+    std::vector<SubsystemAnalysis> subs;
+    for (const auto& [name, m] : models) subs.push_back(analyse(name, close_subsystem_loops(m, loops), V));
     const control::AircraftClass ac = control::parse_aircraft_class(x->aircraft_class);
     const control::FlightPhase ph = control::parse_flight_phase(x->phase);
     for (auto& s : subs) {
@@ -253,27 +259,31 @@ Command add_modes_command(CLI::App& app) {
       for (const auto& s : subs) {
         for (size_t i = 0; i < s.modes.size(); ++i) modes.push_back(mode_json(s.modes[i], s.qualities[i], s.name));
       }
-      out << nlohmann::json{{"form", x->form},
-                            {"feedback", fb},
-                            {"flying_qualities", {{"standard", "MIL-F-8785C"}, {"class", x->aircraft_class},
-                                                  {"phase", x->phase}}},
-                            {"modes", modes},
-                            {"routh_hurwitz",
-                             {{"longitudinal", subsystem_json(subs[0])["routh_hurwitz"]},
-                              {"lateral", subsystem_json(subs[1])["routh_hurwitz"]}}},
-                            {"controllable",
-                             {{"longitudinal", subsystem_json(subs[0])["controllable"]},
-                              {"lateral", subsystem_json(subs[1])["controllable"]}}},
-                            {"longitudinal", subsystem_json(subs[0])},
-                            {"lateral", subsystem_json(subs[1])}}
-                 .dump(2)
-          << "\n";
+      nlohmann::json j{{"form", x->form},
+                       {"feedback", fb},
+                       {"flying_qualities", {{"standard", "MIL-F-8785C"}, {"class", x->aircraft_class},
+                                             {"phase", x->phase}}},
+                       {"modes", modes},
+                       {"separated", subs.size() == 2},
+                       {"lon_lat_coupling", coupling}};
+      for (const auto& ss : subs) {
+        const nlohmann::json js = subsystem_json(ss);
+        j["routh_hurwitz"][ss.name] = js["routh_hurwitz"];
+        j["controllable"][ss.name] = js["controllable"];
+        j[ss.name] = js;
+      }
+      out << j.dump(2) << "\n";
       return;
     }
     out << (loops.empty() ? "modes of " : "closed-loop modes of ") << t.aircraft.name << " (" << x->form
         << " form) at V = " << V << " m/s, altitude " << t.request.altitude_m << " m";
     for (const auto& l : loops) out << "; " << l.input << " = xi - (" << l.gain << ") " << l.measured;
-    out << "\nflying qualities: MIL-F-8785C class " << x->aircraft_class << ", category " << x->phase << "\n\n";
+    out << "\nflying qualities: MIL-F-8785C class " << x->aircraft_class << ", category " << x->phase << "\n";
+    if (subs.size() == 1) {
+      out << "the trim couples the longitudinal and lateral motion (largest cross term " << coupling
+          << " of the largest entry): modes of the coupled model [u w q theta v p r phi psi]\n";
+    }
+    out << "\n";
     print_table(out, subs);
   };
 }

@@ -179,10 +179,14 @@ Command add_rootlocus_command(CLI::App& app) {
     const TrimmedAircraft t = trim_from_options(o->fc, true);
     const aero::LinearModel full = aero::linearize(*t.model, aero::RigidBodyConstants(t.params), t.trim.point);
     const Loop loop = parse_loop(o->loop, full);
-    const aero::LinearModel lon = aero::longitudinal(full), lat = aero::lateral(full);
+    const aero::LinearModel lon = aero::longitudinal(full), lat = aero::lateral(full), both = aero::coupled(full);
     std::string subsystem = "full";
     const aero::LinearModel* m = &full;
-    if (contains_all(lon.states, {loop.measured}) && contains_all(lon.inputs, {loop.input})) {
+    if (!aero::separable(full) && contains_all(both.states, {loop.measured}) &&
+        contains_all(both.inputs, {loop.input})) {
+      subsystem = "coupled";  // a turn: the separated blocks do not hold (aero::lon_lat_coupling)
+      m = &both;
+    } else if (contains_all(lon.states, {loop.measured}) && contains_all(lon.inputs, {loop.input})) {
       subsystem = "longitudinal";
       m = &lon;
     } else if (contains_all(lat.states, {loop.measured}) && contains_all(lat.inputs, {loop.input})) {

@@ -219,6 +219,13 @@ void read_aircraft_form(const Section& root, const std::filesystem::path& base_d
            "choose a flight condition the aircraft can hold");
   }
   const aero::LinearModel full = aero::linearize(*model, aero::RigidBodyConstants(params), trim.point);
+  if (subsystem != "full" && !aero::separable(full)) {
+    r.fail(root.key_mark("subsystem"), "subsystem",
+           "the trim couples the longitudinal and lateral motion (largest cross term " +
+               lqr_number(aero::lon_lat_coupling(full)) + " of the largest entry), so the " + subsystem +
+               " block alone is a wrong model here",
+           "use 'subsystem: full', or a wings-level trim");
+  }
   const aero::LinearModel m = subsystem == "longitudinal" ? aero::longitudinal(full)
                               : subsystem == "lateral"    ? aero::lateral(full)
                                                           : full;

@@ -154,4 +154,62 @@ TEST(Linearize, NavionRootsMatchNelsonsPublishedEigenvalues) {
   EXPECT_TRUE(has_root(lat, {-0.487, 2.335}));
 }
 
+// In a steady turn the blocks couple, and the split is a wrong model (a
+// review: at 45 deg of bank the Navion's split phugoid period is 50 % off
+// the coupled model's). Second method for the coupled model: its own central
+// differences of euler_state_derivative over the nine states (a step 3x the
+// library's, so different truncation and round-off), whose eigenvalues the
+// coupled model's must match.
+TEST(Linearize, ATurnCouplesTheBlocksAndTheCoupledModelKeepsTheirModes) {
+  const aero::Aircraft ac = aero::load_aircraft(source_path("worlds/aircraft/navion.yaml"));
+  const aero::CoefficientModel model(ac);
+  aero::SixDofParams p;
+  p.mass = ac.mass;
+  const aero::RigidBodyConstants k(p);
+  aero::TrimRequest level = aero::reference_trim_request(ac), turn = level;
+  turn.mode = aero::TrimMode::Turn;
+  turn.turn_by_bank = true;
+  turn.bank_rad = 45.0 * M_PI / 180.0;
+  const aero::TrimResult t_level = aero::trim(ac, model, p, level), t_turn = aero::trim(ac, model, p, turn);
+  ASSERT_TRUE(t_level.converged && t_turn.converged) << t_level.message << t_turn.message;
+  const aero::LinearModel straight = aero::linearize(model, k, t_level.point);
+  const aero::LinearModel banked = aero::linearize(model, k, t_turn.point);
+  EXPECT_LT(aero::lon_lat_coupling(straight), 1e-20);
+  EXPECT_TRUE(aero::separable(straight));
+  EXPECT_GT(aero::lon_lat_coupling(banked), 0.05);
+  EXPECT_FALSE(aero::separable(banked));
+
+  const aero::LinearModel c = aero::coupled(banked);
+  ASSERT_EQ(c.states, (std::vector<std::string>{"u", "w", "q", "theta", "v", "p", "r", "phi", "psi"}));
+  const int idx[9] = {0, 2, 4, 6, 1, 3, 5, 7, 8};  // those states in the Euler state x
+  const Eigen::Matrix<double, 12, 1> x0 = aero::euler_state_of(t_turn.point.state);
+  Eigen::MatrixXd A(9, 9);
+  for (int j = 0; j < 9; ++j) {
+    const double h = 1.8e-5 * std::max(std::abs(x0(idx[j])), j < 2 || j == 4 ? 50.0 : 1.0);
+    Eigen::Matrix<double, 12, 1> xp = x0, xm = x0;
+    xp(idx[j]) += h;
+    xm(idx[j]) -= h;
+    const Eigen::Matrix<double, 12, 1> d = (aero::euler_state_derivative(xp, t_turn.point.controls, model, k) -
+                                            aero::euler_state_derivative(xm, t_turn.point.controls, model, k)) /
+                                           (2 * h);
+    for (int i = 0; i < 9; ++i) A(i, j) = d(idx[i]);
+  }
+  const Eigen::VectorXcd mine = A.eigenvalues(), lib = c.A.eigenvalues();
+  for (Eigen::Index i = 0; i < lib.size(); ++i) {
+    double nearest = 1e300;
+    for (Eigen::Index j = 0; j < mine.size(); ++j) nearest = std::min(nearest, std::abs(lib(i) - mine(j)));
+    EXPECT_LT(nearest, 1e-6) << "coupled eigenvalue " << lib(i);
+  }
+  // The phugoid (the slowest oscillation): the split's period against the coupled model's.
+  const auto slowest_oscillation = [](const Eigen::VectorXcd& ev) {
+    double w = 1e300;
+    for (Eigen::Index i = 0; i < ev.size(); ++i)
+      if (ev(i).imag() > 1e-6) w = std::min(w, ev(i).imag());
+    return w;
+  };
+  const double w_split = slowest_oscillation(aero::longitudinal(banked).A.eigenvalues());
+  const double w_coupled = slowest_oscillation(lib);
+  EXPECT_GT(std::abs(w_split / w_coupled - 1.0), 0.2) << "split " << w_split << " vs coupled " << w_coupled;
+}
+
 }  // namespace

@@ -72,6 +72,30 @@ TEST(Cli, ModesLabelsTheF4cModes) {
   EXPECT_TRUE(j["routh_hurwitz"].contains("lateral"));
 }
 
+// In a turn the split does not hold (aero::lon_lat_coupling): modes analyses
+// the coupled model, and says so. Expected phugoid: a review's own Navion
+// right-hand side (textbook equations, independent code) at 45 deg of bank,
+// -0.0132 +- 0.297i (the split gave -0.0240 +- 0.197i).
+TEST(Cli, ModesInATurnAnalyseTheCoupledModel) {
+  const CliRun r = run({"modes", kNavion, "--mode", "turn", "--bank-deg", "45", "--json"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_FALSE(j["separated"].get<bool>());
+  EXPECT_GT(j["lon_lat_coupling"].get<double>(), 0.05);
+  EXPECT_FALSE(j.contains("longitudinal"));
+  EXPECT_EQ(j["coupled"]["characteristic_polynomial"].size(), 10u);  // degree 9: the nine states
+  bool phugoid = false;
+  for (const auto& m : j["modes"]) {
+    if (m["name"] != "phugoid") continue;
+    phugoid = true;
+    EXPECT_NEAR(m["eigenvalue"][0].get<double>(), -0.0132, 0.0005) << m;
+    EXPECT_NEAR(std::abs(m["eigenvalue"][1].get<double>()), 0.297, 0.001) << m;
+  }
+  EXPECT_TRUE(phugoid) << r.out;
+  const CliRun level = run({"modes", kNavion, "--json"});
+  EXPECT_TRUE(nlohmann::json::parse(level.out)["separated"].get<bool>());
+}
+
 // Every failure: non-zero status, a one-line reason on stderr, nothing on stdout.
 TEST(Cli, FailuresGiveAStatusAndOneLine) {
   const std::vector<std::vector<std::string>> bad = {
