@@ -126,7 +126,8 @@ void check_stabilizable(const char* who, const Eigen::MatrixXd& A, const Eigen::
       std::ostringstream s;
       s << "(A, B) is not stabilizable: the eigenvalue " << lambda.real() << (lambda.imag() < 0 ? " - " : " + ")
         << std::abs(lambda.imag()) << "i of A, " << (discrete ? "|lambda| >= 1" : "Re lambda >= 0")
-        << ", is uncontrollable (PBH: smallest singular value of [A - lambda I, B] = " << smin << ")";
+        << ", is uncontrollable (PBH: smallest singular value of [A - lambda I, B] = " << smin
+        << ", not above 1e-9 of its norm, " << thr << ")";
       fail(who, s.str());
     }
   }

@@ -144,6 +144,87 @@ bool solve_lyapunov(const Eigen::MatrixXd& Ac, const Eigen::MatrixXd& C, Eigen::
   return E.allFinite();
 }
 
+// X - Ac^T X Ac = C for a Schur-stable Ac (spectral radius < 1), by Smith's
+// doubling (Smith, SIAM J. Appl. Math. 16, 1968): X = sum_k (Ac^T)^k C Ac^k,
+// X_{j+1} = X_j + (A_j)^T X_j A_j, A_{j+1} = A_j^2, X_0 = C, A_0 = Ac, which
+// doubles the terms summed per step. Returns false unless it converges.
+bool solve_stein(const Eigen::MatrixXd& Ac, const Eigen::MatrixXd& C, Eigen::MatrixXd& X) {
+  X = C;
+  Eigen::MatrixXd Aj = Ac;
+  for (int j = 0; j < 64; ++j) {
+    const Eigen::MatrixXd term = Aj.transpose() * X * Aj;
+    X += term;
+    Aj = (Aj * Aj).eval();
+    if (!X.allFinite()) return false;
+    if (term.norm() <= 1e-17 * std::max(X.norm(), std::numeric_limits<double>::min()) || Aj.norm() == 0.0) {
+      X = 0.5 * (X + X.transpose());
+      return true;
+    }
+  }
+  return false;
+}
+
+double spectral_radius(const Eigen::MatrixXd& M) {
+  return Eigen::EigenSolver<Eigen::MatrixXd>(M, false).eigenvalues().cwiseAbs().maxCoeff();
+}
+
+// SDA (see the header) from H_0 = H0; X = lim H_k. False if it overflows
+// (message in `why`) or does not converge in 100 steps.
+bool doubling(const Eigen::MatrixXd& A, const Eigen::MatrixXd& G0, const Eigen::MatrixXd& H0, Eigen::MatrixXd& X,
+              int& iterations, double& change, std::string& why) {
+  const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(A.rows(), A.cols());
+  Eigen::MatrixXd Ak = A, Gk = G0, Hk = H0;
+  change = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 100; ++k) {
+    iterations = k + 1;
+    const Eigen::PartialPivLU<Eigen::MatrixXd> lu(I + Gk * Hk);
+    const Eigen::MatrixXd WinvA = lu.solve(Ak);  // W^{-1} A_k
+    const Eigen::MatrixXd WinvG = lu.solve(Gk);  // W^{-1} G_k
+    const Eigen::MatrixXd Anew = Ak * WinvA;
+    const Eigen::MatrixXd Gnew = symmetrized(Gk + Ak * WinvG * Ak.transpose());
+    const Eigen::MatrixXd Hnew = symmetrized(Hk + Ak.transpose() * Hk * WinvA);
+    if (!Hnew.allFinite() || !Gnew.allFinite() || !Anew.allFinite()) {
+      why = "the doubling iteration overflowed at step " + std::to_string(k + 1) +
+            ": the symplectic pencil has eigenvalues on or near the unit circle ((Q, A) has an unobservable mode "
+            "on the unit circle)";
+      return false;
+    }
+    change = (Hnew - Hk).norm() / std::max(Hnew.norm(), std::numeric_limits<double>::min());
+    Ak = Anew;
+    Gk = Gnew;
+    Hk = Hnew;
+    X = Hk;
+    // An exactly nilpotent closed loop reaches A_k = 0.
+    if (change <= 1e-15 || (change <= 1e-13 && Ak.norm() <= 1e-13) || Ak.norm() == 0.0) return true;
+  }
+  return false;
+}
+
+// Hewer's Newton iteration for the DARE (Hewer, IEEE TAC 16, 1971): from a
+// stabilizing K_0, X_k solves X = (A - B K_k)^T X (A - B K_k) + Q + K_k^T R K_k
+// and K_{k+1} = (R + B^T X_k B)^{-1} B^T X_k A; every K_k stabilizes and X_k
+// falls monotonically, quadratically at the end, to the stabilizing solution.
+// It needs only stabilizability, where the SDA from H_0 = Q also needs (Q, A)
+// detectable: with an unstable mode that Q does not weight, the doubling
+// converges to a solution that leaves the mode alone. Returns false if a
+// step fails (X unchanged then).
+bool hewer(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R,
+           Eigen::MatrixXd K, Eigen::MatrixXd& X, int& iterations) {
+  Eigen::MatrixXd Xk;
+  for (int k = 0; k < 60; ++k) {
+    const Eigen::MatrixXd Ac = A - B * K;
+    if (!(spectral_radius(Ac) < 1.0) || !solve_stein(Ac, symmetrized(Q + K.transpose() * R * K), Xk)) return false;
+    ++iterations;
+    const Eigen::MatrixXd BtX = B.transpose() * Xk;
+    const Eigen::MatrixXd K1 = (R + BtX * B).ldlt().solve(BtX * A);
+    const bool done = (K1 - K).norm() <= 1e-14 * std::max(K1.norm(), std::numeric_limits<double>::min());
+    K = K1;
+    if (done) break;
+  }
+  X = Xk;
+  return X.allFinite();
+}
+
 void check_result(const char* who, RiccatiSolution& sol, const Eigen::MatrixXd& closed_loop, bool discrete) {
   if (!sol.X.allFinite()) no_solution(who, "the solution has non-finite entries");
   if (!(sol.relative_residual <= 1e-8)) {
@@ -287,42 +368,36 @@ RiccatiSolution solve_dare(const Eigen::MatrixXd& A_in, const Eigen::MatrixXd& B
   constexpr const char* who = "solve_dare";
   check_all(who, A_in, B, Q_in, R_in, true);
   const Eigen::MatrixXd Q = symmetrized(Q_in), R = symmetrized(R_in);
-  const Eigen::Index n = A_in.rows();
-  const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(n, n);
   const Eigen::MatrixXd G0 = symmetrized(gain_matrix(B, R));
   check_weight_range(who, Q, G0);
 
-  Eigen::MatrixXd Ak = A_in, Gk = G0, Hk = Q;
   RiccatiSolution sol;
-  bool converged = false;
-  double change = std::numeric_limits<double>::infinity();
-  for (int k = 0; k < 100; ++k) {
-    sol.iterations = k + 1;
-    const Eigen::PartialPivLU<Eigen::MatrixXd> lu(I + Gk * Hk);
-    const Eigen::MatrixXd WinvA = lu.solve(Ak);   // W^{-1} A_k
-    const Eigen::MatrixXd WinvG = lu.solve(Gk);   // W^{-1} G_k
-    const Eigen::MatrixXd Anew = Ak * WinvA;
-    const Eigen::MatrixXd Gnew = symmetrized(Gk + Ak * WinvG * Ak.transpose());
-    const Eigen::MatrixXd Hnew = symmetrized(Hk + Ak.transpose() * Hk * WinvA);
-    if (!Hnew.allFinite() || !Gnew.allFinite() || !Anew.allFinite()) {
-      no_solution(who, "the doubling iteration overflowed at step " + std::to_string(k + 1) +
-                           ": the symplectic pencil has eigenvalues on or near the unit circle ((Q, A) has an "
-                           "unobservable mode on the unit circle)");
-    }
-    change = (Hnew - Hk).norm() / std::max(Hnew.norm(), std::numeric_limits<double>::min());
-    Ak = Anew;
-    Gk = Gnew;
-    Hk = Hnew;
-    if (change <= 1e-15 || (change <= 1e-13 && Ak.norm() <= 1e-13)) {
-      converged = true;
-      break;
-    }
-    if (Ak.norm() == 0.0) {  // nilpotent closed loop reached exactly
-      converged = true;
-      break;
+  double change = 0.0;
+  std::string why;
+  const bool converged = doubling(A_in, G0, Q, sol.X, sol.iterations, change, why);
+  if (!why.empty()) no_solution(who, why);
+  const auto gain = [&](const Eigen::MatrixXd& X) {
+    const Eigen::MatrixXd BtX = B.transpose() * X;
+    return Eigen::MatrixXd((R + BtX * B).ldlt().solve(BtX * A_in));
+  };
+  if (converged && !(spectral_radius(A_in - B * gain(sol.X)) < 1.0)) {
+    // (Q, A) not detectable: a stabilizing K_0 from the doubling with Q + s I
+    // (positive definite, so detectable), then Hewer's iteration on the true Q.
+    const double s = Q.norm() > 0.0 ? Q.norm() : 1.0;
+    Eigen::MatrixXd X0;
+    int it0 = 0;
+    double change0 = 0.0;
+    std::string why0;
+    if (doubling(A_in, G0, symmetrized(Q + s * Eigen::MatrixXd::Identity(Q.rows(), Q.cols())), X0, it0, change0,
+                 why0)) {
+      Eigen::MatrixXd X1;
+      int it = sol.iterations + it0;
+      if (hewer(A_in, B, Q, R, gain(X0), X1, it)) {
+        sol.X = symmetrized(X1);
+        sol.iterations = it;
+      }
     }
   }
-  sol.X = Hk;
   const Eigen::MatrixXd res = dare_residual(A_in, B, Q, R, sol.X);
   sol.residual = res.norm();
   {
@@ -333,14 +408,12 @@ RiccatiSolution solve_dare(const Eigen::MatrixXd& A_in, const Eigen::MatrixXd& B
     sol.relative_residual = sol.residual / std::max(terms, std::numeric_limits<double>::min());
   }
   if (!converged) {
-    std::ostringstream s;
-    s << "the doubling iteration did not converge in 100 steps (last relative change " << change << ", residual "
-      << sol.residual << "): the symplectic pencil has eigenvalues near the unit circle";
-    no_solution(who, s.str());
+    std::ostringstream msg;
+    msg << "the doubling iteration did not converge in 100 steps (last relative change " << change << ", residual "
+        << sol.residual << "): the symplectic pencil has eigenvalues near the unit circle";
+    no_solution(who, msg.str());
   }
-  const Eigen::MatrixXd BtX = B.transpose() * sol.X;
-  const Eigen::MatrixXd K = (R + BtX * B).ldlt().solve(BtX * A_in);
-  check_result(who, sol, A_in - B * K, true);
+  check_result(who, sol, A_in - B * gain(sol.X), true);
   return sol;
 }
 

@@ -46,6 +46,11 @@
 //        G_{k+1} = G_k + A_k W_k^{-1} G_k A_k^T,
 //        H_{k+1} = H_k + A_k^T H_k W_k^{-1} A_k    -> X  (quadratically).
 //    W_k is never singular for G_k, H_k >= 0; A need not be invertible.
+//    From H_0 = Q the doubling needs (Q, A) detectable: with an unstable mode
+//    that Q does not weight it converges to a solution that leaves the mode
+//    alone. Then a stabilizing gain comes from the doubling with Q + |Q| I,
+//    and Hewer's Newton iteration (IEEE TAC 16, 1971; each step a Stein
+//    equation by Smith's doubling) takes it to the stabilizing solution.
 //
 // Finite-horizon discrete Riccati recursion: see riccati_recursion() below
 // (the paper's equations (5)-(6), seed 001 section 2).

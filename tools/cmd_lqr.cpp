@@ -35,10 +35,14 @@ control::LqrResult solve(const LqrSystem& s, const std::optional<double>& dt_s) 
       A = z.Ad;
       B = z.Bd;
     } catch (const std::exception& e) {
-      throw std::runtime_error(std::string("--dt ") + std::to_string(*dt_s) + ": " + e.what());
+      std::ostringstream m;
+      m << "--dt " << std::setprecision(6) << *dt_s << ": " << e.what();
+      throw std::runtime_error(m.str());
     }
   }
-  const std::string where = dt_s ? " (of the ZOH model sampled at dt = " + std::to_string(*dt_s) + " s)" : "";
+  std::ostringstream dt_text;
+  if (dt_s) dt_text << std::setprecision(6) << *dt_s;  // 1e-300 printed as such, not 0.000000
+  const std::string where = dt_s ? " (of the ZOH model sampled at dt = " + dt_text.str() + " s)" : "";
   try {
     if (!s.has_cross_weight) return dt_s ? control::dlqr(A, B, s.Q, s.R) : control::lqr(A, B, s.Q, s.R);
     const Eigen::MatrixXd Rinv_Nt = s.R.llt().solve(s.N.transpose());
@@ -53,6 +57,20 @@ control::LqrResult solve(const LqrSystem& s, const std::optional<double>& dt_s) 
     for (const char* prefix : {"solve_care: ", "solve_dare: ", "lqr: "}) {
       if (why.rfind(prefix, 0) == 0) why = why.substr(std::string(prefix).size());
     }
+    // A failure of the sampled model alone is the option's, not the file's.
+    if (dt_s) {
+      bool continuous_ok = true;
+      try {
+        control::lqr(s.A, s.B, s.Q, s.R);
+      } catch (const std::exception&) {
+        continuous_ok = false;
+      }
+      if (continuous_ok) {
+        throw std::runtime_error("--dt " + dt_text.str() + ": the continuous regulator exists, but " + why + where +
+                                 "; a sample period this far from the plant's time scales makes the sampled model "
+                                 "numerically degenerate: choose a --dt nearer them");
+      }
+    }
     if (why.find("stabilizable") != std::string::npos) {
       s.fail(s.plant, why + where,
              s.plant.field == "subsystem" ? "this subsystem has an uncontrollable unstable mode; choose another"
@@ -60,6 +78,11 @@ control::LqrResult solve(const LqrSystem& s, const std::optional<double>& dt_s) 
     }
     if (why.find("orders of magnitude") != std::string::npos) {
       s.fail(s.q, why + where, "scale Q and R toward each other: only their ratio sets the gain");
+    }
+    if (why.find("relative residual") != std::string::npos) {
+      s.fail(s.q, "no accurate Riccati solution" + where + ": " + why,
+             "the equation is badly conditioned at these weights: scale each weight as 1 / (largest acceptable "
+             "value)^2 (Bryson's rule), or the units (e.g. thrust in kN)");
     }
     s.fail(s.q, "no stabilizing Riccati solution" + where + ": " + why,
            "weigh in Q every state whose open-loop mode lies on the imaginary axis (unit circle), e.g. integrators");

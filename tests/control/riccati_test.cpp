@@ -204,6 +204,37 @@ TEST(Dare, ScalarMatchesClosedForm) {
   }
 }
 
+// An unstable mode that Q does not weight ((Q, A) not detectable, but no
+// unobservable mode on the unit circle, so a stabilizing solution exists):
+// the doubling from H_0 = Q stayed on the solution that leaves the mode alone
+// and the solver refused (a review). Closed form, scalar a = 1.5, b = 1,
+// q = 0, r = 1: x = a^2 x r / (r + b^2 x) gives x = (a^2 - 1) r / b^2 = 1.25,
+// the closed-loop pole a r / (r + b^2 x) = 2/3 (the mirror image 1/a).
+TEST(Dare, AnUnweightedUnstableModeGetsTheStabilizingSolution) {
+  const auto s = control::solve_dare(riccati_scalar(1.5), riccati_scalar(1.0), riccati_scalar(0.0),
+                                     riccati_scalar(1.0));
+  EXPECT_NEAR(s.X(0, 0), 1.25, 1e-13);
+  EXPECT_LT(s.relative_residual, 1e-14);
+  // Two states, the unstable one (1.02) unweighted: the stabilizing solution is
+  // the limit of the Riccati recursion from above (value iteration from a
+  // terminal weight larger than it converges to it: a second method).
+  MatrixXd A(2, 2), B(2, 1), Q(2, 2), R(1, 1);
+  A << 1.02, 0.0, 0.0, 0.9;
+  B << 1.0, 1.0;
+  Q << 0.0, 0.0, 0.0, 1.0;
+  R << 1.0;
+  const auto x = control::solve_dare(A, B, Q, R);
+  EXPECT_LT(x.relative_residual, 1e-13);
+  const MatrixXd K = (R + B.transpose() * x.X * B).inverse() * B.transpose() * x.X * A;
+  EXPECT_TRUE(schur_stable(A - B * K));
+  const auto rec = control::riccati_recursion(A, B, Q, R, 1e3 * MatrixXd::Identity(2, 2), 4000);
+  EXPECT_LT((rec.S[0] - x.X).norm(), 1e-9 * x.X.norm()) << rec.S[0] << "\n" << x.X;
+  // The mode on the unit circle and unweighted: no stabilizing solution, and
+  // the fallback must not invent one.
+  A(0, 0) = 1.0;
+  EXPECT_THROW(control::solve_dare(A, B, Q, R), std::runtime_error);
+}
+
 TEST(Dare, RandomSystemsResidualAndStability) {
   for (int n = 4; n <= 12; ++n) {
     const int m = 1 + n % 3;

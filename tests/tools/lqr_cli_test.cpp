@@ -280,4 +280,29 @@ TEST_F(LqrCli, OptionErrors) {
   EXPECT_NE(missing.err.find("/nonexistent/system.yaml"), std::string::npos) << missing.err;
 }
 
+// A --dt far from the plant's time scales breaks the sampled model only: the
+// message names the option, not a field of the file (a review: "field 'B'"
+// at --dt 1e6, "dt = 0.000000 s" at 1e-300).
+TEST_F(LqrCli, ASampledModelThatFailsNamesTheSamplePeriod) {
+  const std::string f = kSystems + "double_integrator.yaml";
+  for (const auto& [dt, printed] : std::vector<std::pair<std::string, std::string>>{{"1e6", "1e+06"},
+                                                                                     {"1e-300", "1e-300"}}) {
+    const CliRun r = run_cli_in_process({"lqr", f, "--discrete", "--dt", dt});
+    EXPECT_NE(r.status, 0) << dt;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_NE(r.err.find("--dt " + printed), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find("field"), std::string::npos) << r.err;
+  }
+}
+
+// An unstable mode left out of Q (here x1 at 1.02 per step, Q weights x2
+// only) has a stabilizing DARE solution; the doubling alone refused it (a
+// review). The CLI's gain must make the closed loop Schur-stable.
+TEST_F(LqrCli, ADiscreteRegulatorForAnUnweightedUnstableMode) {
+  const std::string f = write("u.yaml", "A: [[0.02, 0], [0, -0.1]]\nB: [[1], [1]]\nQ: [[0, 0], [0, 1]]\nR: [[1]]\n");
+  const auto j = run_json({f, "--discrete", "--dt", "1"});
+  ASSERT_TRUE(j.contains("closed_loop_poles")) << j.dump();
+  for (const auto& p : j["closed_loop_poles"]) EXPECT_LT(std::hypot(p[0].get<double>(), p[1].get<double>()), 1.0);
+}
+
 }  // namespace
