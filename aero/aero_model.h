@@ -7,6 +7,7 @@
 // affine in s:  F_B = F0_B + dF_B_ds * s,  M_B = M0_B + dM_B_ds * s, and
 // s = ds_dvrel . (d/dt v_rel_B). This lets the equations of motion solve the
 // implicit ("not in normal form", thesis 3.5) system exactly, see six_dof.h.
+#include <string>
 #include <Eigen/Core>
 #include <cmath>
 
@@ -42,6 +43,10 @@ class AeroModel {
   /// False for models that need no air data (a plain rigid body): the equations
   /// of motion then skip the atmosphere and air data, so they hold at any speed.
   virtual bool uses_air_data() const { return true; }
+  /// Why the model cannot stand for a flight at this altitude and gravity
+  /// ("" when it can): a model built for one condition only (the thesis's
+  /// perturbation model) says so, and trim() refuses the request.
+  virtual std::string condition_outside(double /*altitude_m*/, double /*g_m_s2*/) const { return {}; }
 };
 
 /// No aerodynamic force at all: a plain rigid body under gravity.

@@ -1,12 +1,17 @@
 #include "aero/perturbation_model.h"
 
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
+#include <string>
 
 namespace aero {
 
 PerturbationModel::PerturbationModel(const Aircraft& aircraft, double g_m_s2)
-    : d_(aircraft.derivatives), thrust_ref_N_(aircraft.thrust.reference_N) {
+    : d_(aircraft.derivatives),
+      thrust_ref_N_(aircraft.thrust.reference_N),
+      altitude_ref_m_(aircraft.reference.altitude_m),
+      g_m_s2_(g_m_s2) {
   const ReferenceCondition& ref = aircraft.reference;
   const double mg = aircraft.mass.mass_kg * g_m_s2;
   const double theta_s = ref.theta_rad();
@@ -41,6 +46,23 @@ AeroWrench PerturbationModel::evaluate(const AeroInputs& in) const {
   out.dM_B_ds = d_.wrt_wdot.tail<3>();
   out.ds_dvrel = ds_dvrel_;
   return out;
+}
+
+std::string PerturbationModel::condition_outside(double altitude_m, double g_m_s2) const {
+  std::ostringstream why;
+  if (std::abs(altitude_m - altitude_ref_m_) > 0.5) {
+    why << "the perturbation model (thesis 3.5) holds at its reference altitude " << altitude_ref_m_
+        << " m and has no density in it: at " << altitude_m
+        << " m it would fly the reference's air; trim at the reference altitude, or give the aircraft "
+           "coefficient-form aerodynamics";
+  } else if (!(std::abs(g_m_s2 - g_m_s2_) <= 1e-12 * g_m_s2_)) {
+    why << "the perturbation model was built for g = " << g_m_s2_ << " m/s^2, the flight asks g = " << g_m_s2;
+  } else if (!(std::abs(g_m_s2 / 9.80665 - 1.0) <= 0.01)) {
+    why << "the perturbation model's steady wrench balances the reference weight m g, so at g = " << g_m_s2
+        << " m/s^2 its aerodynamic forces would scale with g; its derivatives are the Earth's (9.80665 m/s^2): "
+           "give the aircraft coefficient-form aerodynamics for another gravity";
+  }
+  return why.str();
 }
 
 }  // namespace aero

@@ -25,6 +25,11 @@ class PerturbationModel final : public AeroModel {
   AeroWrench evaluate(const AeroInputs& in) const override;
   double alpha_min_rad() const override { return alpha_min_; }
   double alpha_max_rad() const override { return alpha_max_; }
+  /// The reference altitude only (no density in the model: elsewhere it would
+  /// fly the reference's air), and the gravity the model was built with (its
+  /// steady wrench W_s balances the reference weight m g: another g would
+  /// scale the aerodynamic forces with it).
+  std::string condition_outside(double altitude_m, double g_m_s2) const override;
 
   const Eigen::Matrix<double, 6, 1>& steady_wrench() const { return W_s_; }
   const Eigen::Vector3d& reference_velocity_B() const { return v_ref_B_; }
@@ -36,6 +41,7 @@ class PerturbationModel final : public AeroModel {
   Eigen::Vector3d ds_dvrel_;
   double thrust_ref_N_;
   double alpha_min_, alpha_max_;
+  double altitude_ref_m_, g_m_s2_;
 };
 
 }  // namespace aero

@@ -157,6 +157,10 @@ TrimResult trim(const Aircraft& aircraft, const AeroModel& model, const SixDofPa
     throw std::invalid_argument("trim: gravity must be finite and > 0 m/s^2 (got " + trim_number(params.g_m_s2) +
                                 "): a trim balances the weight");
   }
+  if (const std::string why = model.condition_outside(req.altitude_m, params.g_m_s2); !why.empty()) {
+    throw std::invalid_argument("trim: " + why);
+  }
+
   if (req.mode == TrimMode::Level) req.gamma_rad = 0.0;
   if (req.mode == TrimMode::Turn && req.turn_by_bank && std::abs(req.bank_rad) >= M_PI / 2 - 1e-3) {
     throw std::invalid_argument("trim: a steady turn needs |bank| < 90 deg (got " + trim_number(req.bank_rad * 180 / M_PI) +

@@ -54,6 +54,34 @@ TEST(Trim, AnEquilibriumWithTheNoseBeyondTheVerticalIsNoTrim) {
   EXPECT_TRUE(aero::trim(ac, model, params_of(ac), aero::reference_trim_request(ac)).converged);
 }
 
+// The perturbation model has no density and its steady wrench is the
+// reference weight m g (thesis 3.2.1): a trim elsewhere was "converged" at
+// exactly the reference's alpha and thrust, labelled with the altitude asked
+// for (a review: "at altitude 0 m", alpha 9.3965 deg, 3.2 times the density
+// ignored). Refused, naming the reason; the reference and a gravity within
+// 1 % of the Earth's (9.81) still trim.
+TEST(Trim, ThePerturbationModelTrimsOnlyAtItsReferenceAltitudeAndTheEarthsGravity) {
+  const aero::Aircraft ac = aero::load_aircraft(source_path("worlds/aircraft/f4c.yaml"));
+  aero::TrimRequest low = aero::reference_trim_request(ac);
+  low.altitude_m = 0.0;
+  const aero::PerturbationModel model(ac, 9.80665);
+  try {
+    aero::trim(ac, model, params_of(ac), low);
+    ADD_FAILURE() << "a trim at sea level was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("reference altitude"), std::string::npos) << e.what();
+  }
+  aero::SixDofParams moon = params_of(ac);
+  moon.g_m_s2 = 1.62;
+  EXPECT_THROW(aero::trim(ac, aero::PerturbationModel(ac, 1.62), moon, aero::reference_trim_request(ac)),
+               std::invalid_argument);
+  EXPECT_THROW(aero::trim(ac, model, moon, aero::reference_trim_request(ac)), std::invalid_argument)
+      << "a model built for one g, flown at another";
+  aero::SixDofParams g981 = params_of(ac);
+  g981.g_m_s2 = 9.81;
+  EXPECT_TRUE(aero::trim(ac, aero::PerturbationModel(ac, 9.81), g981, aero::reference_trim_request(ac)).converged);
+}
+
 class NavionTrim : public ::testing::Test {
  protected:
   NavionTrim() : ac(aero::load_aircraft(source_path("worlds/aircraft/navion.yaml"))), model(ac) {}
