@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <complex>
 #include <cstdlib>
 #include <filesystem>
 #include <iomanip>
@@ -232,6 +233,16 @@ Command add_rootlocus_command(CLI::App& app) {
     const auto poles_at = [&](double k) {
       return control::poles(control::close_loop(sys, {loop.measured, loop.input, k}));
     };
+    // The target damping on one mode says nothing of the others: a designed
+    // gain that destabilizes another mode is reported as such (a review: the
+    // F-4C's short period at zeta 0.9 gave poles at +0.871 and +0.017).
+    std::vector<std::complex<double>> unstable_at_design;
+    if (design) {
+      const Eigen::VectorXcd p = poles_at(design->gain);
+      const double scale = std::max(1.0, p.cwiseAbs().maxCoeff());
+      for (Eigen::Index i = 0; i < p.size(); ++i)
+        if (p(i).real() > 1e-9 * scale) unstable_at_design.push_back(p(i));
+    }
 
     if (!o->plot.empty()) {
       RootLocusPlot p;
@@ -258,7 +269,15 @@ Command add_rootlocus_command(CLI::App& app) {
                           {"poles", poles},
                           {"open_loop_poles", complex_json(rl.open_loop_poles)},
                           {"zeros", complex_json(rl.open_loop_zeros)}};
-      if (design) j["design"] = {{"mode", design->mode}, {"zeta", design->zeta}, {"gain", design->gain}};
+      if (design) {
+        nlohmann::json unstable = nlohmann::json::array();
+        for (const auto& z : unstable_at_design) unstable.push_back({z.real(), z.imag()});
+        j["design"] = {{"mode", design->mode},
+                       {"zeta", design->zeta},
+                       {"gain", design->gain},
+                       {"closed_loop_stable", unstable_at_design.empty()},
+                       {"unstable_poles", unstable}};
+      }
       out << j.dump(2) << "\n";
       return;
     }
@@ -296,7 +315,13 @@ Command add_rootlocus_command(CLI::App& app) {
                                        sys.state_names, V));
     }
     if (design) {
-      out << "\ndesign: " << design->report << "\n  closed-loop modes at K = " << fmt(design->gain) << ":\n";
+      out << "\ndesign: " << design->report << "\n";
+      if (!unstable_at_design.empty()) {
+        out << "  WARNING: the closed loop is UNSTABLE at this gain; poles with Re > 0:";
+        for (const auto& z : unstable_at_design) out << "  " << complex_text(z);
+        out << "\n";
+      }
+      out << "  closed-loop modes at K = " << fmt(design->gain) << ":\n";
       print_modes(design->modes);
     }
   };

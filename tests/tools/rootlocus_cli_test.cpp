@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <complex>
 #include <cstdlib>
@@ -145,6 +147,32 @@ TEST(RootLocusCli, DesignGainReproducesTheTargetDamping) {
   EXPECT_NEAR(ph->zeta, 0.3, 1e-6);
   EXPECT_NEAR(-ph->eigenvalue.real() / std::abs(ph->eigenvalue), 0.3, 1e-6);  // zeta = -Re/|lambda|
   EXPECT_NEAR(d["zeta"].get<double>(), ph->zeta, 1e-9);
+  bool stable = true;  // the same closed loop's eigenvalues, for the design's verdict
+  const Eigen::VectorXcd ev = cl.A.eigenvalues();
+  for (Eigen::Index i = 0; i < ev.size(); ++i) stable = stable && ev(i).real() < 0.0;
+  EXPECT_EQ(d["closed_loop_stable"].get<bool>(), stable);
+  EXPECT_TRUE(stable);
+}
+
+// A gain that gives one mode its damping and another a pole in the right
+// half-plane is reported unstable (a review: K = 0.536 for the short period
+// at zeta 0.9 with positive feedback of theta, poles +0.017 and +0.871,
+// printed without a word). Second computation: the closed loop's eigenvalues.
+TEST(RootLocusCli, ADesignThatDestabilizesAnotherModeSaysSo) {
+  const CliRun r = run_cli_in_process({"rootlocus", kF4c, "--loop", "theta:delta_e", "--gains", "0:1:0.1",
+                                       "--target-zeta", "short_period:0.9", "--json"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto d = nlohmann::json::parse(r.out)["design"];
+  const control::StateSpace cl = control::close_loop(ss(f4c().lon), {"theta", "delta_e", d["gain"].get<double>()});
+  const Eigen::VectorXcd ev = cl.A.eigenvalues();
+  int unstable = 0;
+  for (Eigen::Index i = 0; i < ev.size(); ++i) unstable += ev(i).real() > 0.0 ? 1 : 0;
+  ASSERT_GT(unstable, 0);
+  EXPECT_FALSE(d["closed_loop_stable"].get<bool>());
+  EXPECT_EQ(d["unstable_poles"].size(), static_cast<size_t>(unstable));
+  const CliRun text = run_cli_in_process({"rootlocus", kF4c, "--loop", "theta:delta_e", "--gains", "0:1:0.1",
+                                          "--target-zeta", "short_period:0.9"});
+  EXPECT_NE(text.out.find("UNSTABLE"), std::string::npos) << text.out;
 }
 
 TEST(RootLocusCli, ADesignNeverMissesItsTarget) {
