@@ -153,11 +153,14 @@ aero::LinearModel close_subsystem_loops(const aero::LinearModel& m, const std::v
   if (mine.empty()) return m;
   const control::StateSpace cl =
       control::close_loops(control::make_state_space(m.A, m.B, m.states, m.inputs), mine);
-  // An eigenvalue solver's absolute error is ~ eps |A|: with loop gains that
-  // make |A_cl| 1e8 times |A| the slow modes (phugoid, spiral) are lost in it
-  // (theta:delta_e:1e300 printed four zero eigenvalues).
+  // An eigenvalue solver's absolute error is ~ eps |A|, and the characteristic
+  // polynomial takes roots below 1e-12 |A| as zero: with loop gains that make
+  // |A_cl| large against |A| the slow modes (phugoid, spiral) are lost in it
+  // (theta:delta_e:1e300 printed four zero eigenvalues; at 1e8, 8e7 times |A|,
+  // a root at +0.0005 became 0 and Routh-Hurwitz miscounted). 1e6 keeps 100
+  // times the margin below that (gains of physical size give 10 to 1000).
   const double open_norm = m.A.norm(), closed_norm = cl.A.norm();
-  if (!cl.A.allFinite() || closed_norm > 1e8 * std::max(open_norm, 1e-300)) {
+  if (!cl.A.allFinite() || closed_norm > 1e6 * std::max(open_norm, 1e-300)) {
     std::ostringstream why;
     why << "--feedback: the loop gains make the closed-loop matrix " << closed_norm / std::max(open_norm, 1e-300)
         << " times the open loop's (|A_cl| = " << closed_norm << ", |A| = " << open_norm

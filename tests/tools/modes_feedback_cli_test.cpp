@@ -101,6 +101,9 @@ TEST(ModesFeedbackCli, BadLoopsAreOneLineErrors) {
   expect_error({"modes", kF4c, "--feedback", "theta:delta_e:-0.1", "--feedback", "theta:delta_e:-0.1"}, "given twice");
   // gains beyond what double precision resolves: it printed four zero eigenvalues
   expect_error({"modes", kF4c, "--feedback", "theta:delta_e:1e300"}, "cannot be resolved in double precision");
+  // At 1e8 the closed loop's polynomial lost a root at +0.0005 to the zero
+  // snap (a review: "1 root Re>0" for 2): refused now too.
+  expect_error({"modes", kF4c, "--feedback", "theta:delta_e:1e8"}, "cannot be resolved in double precision");
   expect_error({"modes", kF4c, "--feedback", "theta:delta_e:1e12"}, "cannot be resolved in double precision");
   // a large but resolvable gain still works (|A_cl| / |A| ~ 30 here: M_de ~ -4.9 per rad)
   EXPECT_EQ(run_cli_in_process({"modes", kF4c, "--feedback", "theta:delta_e:-1000"}).status, 0);
