@@ -245,6 +245,7 @@ Command add_modes_command(CLI::App& app) {
     }
     const double V = t.request.V_m_s;
     std::vector<SubsystemAnalysis> subs;
+    subs.reserve(models.size());
     for (const auto& [name, m] : models) subs.push_back(analyse(name, close_subsystem_loops(m, loops), V));
     const control::AircraftClass ac = control::parse_aircraft_class(x->aircraft_class);
     const control::FlightPhase ph = control::parse_flight_phase(x->phase);
