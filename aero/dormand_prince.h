@@ -334,9 +334,7 @@ class DormandPrince {
  private:
   static constexpr double kEps = std::numeric_limits<double>::epsilon();
 
-  // sqrt(1/n sum (v_i / sc_i)^2). A component with sc_i = 0 (atol = 0 and
-  // x_i = 0: a purely relative tolerance on an exact zero) counts 0 when v_i
-  // is 0 too and without bound otherwise; 0 / 0 made the norm NaN.
+  // sqrt(1/n sum (v_i / sc_i)^2); sc_i = 0: see the header comment (0 / 0 made it NaN).
   template <class V, class S>
   static double scaled_rms(const V& v, const S& sc) {
     double sum = 0.0;
